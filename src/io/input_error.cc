@@ -15,8 +15,21 @@ std::string SourceLocation::str() const {
   return s;
 }
 
+namespace {
+
+// what() is a C string: a NUL byte from the input (in a name, a string, a file name) would cut
+// the message short, so it is shown as \0
+std::string without_nul(std::string text) {
+  for (size_t at = text.find('\0'); at != std::string::npos; at = text.find('\0', at + 2)) text.replace(at, 1, "\\0");
+  return text;
+}
+
+}  // namespace
+
 InputError::InputError(SourceLocation where, const std::string& message)
-    : std::runtime_error(where.str() + ": " + message), where_(std::move(where)), message_(message) {}
+    : std::runtime_error(without_nul(where.str() + ": " + message)),
+      where_(std::move(where)),
+      message_(without_nul(message)) {}
 
 std::string quoted(const std::string& text) {
   if (text.empty()) return "end of file";

@@ -2,9 +2,11 @@
 // exact outcome each reader must now give. tests/data/fuzz_regressions/<target>/NAME is run
 // the way tools/fuzz/fuzz_<target>.cc runs it; NAME.expect holds one line per run of the
 // target (both values of a reader's flag for path_file and polyhedra_file): the exact what()
-// of the InputError, or `ok` when the input is accepted.
+// of the InputError, or `ok` when the input is accepted. With D2K_WRITE_FUZZ_EXPECT set, the
+// test writes the .expect files from what the readers give (then read them before committing).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,7 +68,12 @@ std::vector<std::string> run_target(const std::string& target, const std::string
   }
   if (target == "task") {
     InFolder in(kData / "fuzz_task");
-    return {outcome([&] { read_task(PFile::parse(text, name)); })};
+    return {outcome([&] {
+      const Task task = read_task(PFile::parse(text, name));
+      std::vector<Parameter> values(task.task_params.size());
+      for (size_t i = 0; i < values.size(); ++i) values[i] = {false, -1, 2, 2, i % 4};
+      apply_task_params(task, values, {"fuzz.l", 1, 1});
+    })};
   }
   ADD_FAILURE() << "no fuzz target " << target;
   return {};
@@ -89,6 +96,11 @@ TEST(FuzzRegression, EveryInputGivesItsOutcome) {
       const std::filesystem::path expect = input.string() + ".expect";
       ASSERT_TRUE(std::filesystem::exists(expect)) << input << " has no .expect file";
       const std::string name = input.filename().string();
+      if (std::getenv("D2K_WRITE_FUZZ_EXPECT")) {  // records the outcomes of a new regression
+        std::string lines;
+        for (const std::string& line : run_target(target, read_text_file(input.string()), name)) lines += line + "\n";
+        std::ofstream(expect, std::ios::binary) << lines;
+      }
       EXPECT_EQ(run_target(target, read_text_file(input.string()), name), lines_of(read_text_file(expect.string())))
           << target << "/" << name;
       ++checked;
@@ -101,7 +113,8 @@ TEST(FuzzRegression, EveryInputGivesItsOutcome) {
 TEST(FuzzRegression, TaskSeedsAreAccepted) {
   for (const char* name : {"path.p", "payload.p", "obstacles.p"}) {
     const std::string text = read_text_file((kData / "fuzz_task" / name).string());
-    EXPECT_EQ(run_target("task", text, name), std::vector<std::string>{"ok"}) << name;
+    InFolder in(kData / "fuzz_task");
+    EXPECT_EQ(outcome([&] { read_task(PFile::parse(text, name)); }), "ok") << name;
   }
 }
 

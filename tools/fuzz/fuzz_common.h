@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "d2k/io/input_error.h"
@@ -17,21 +18,23 @@ inline std::string text_of(const uint8_t* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// runs f, swallowing InputError (a rejected input is a correct outcome)
-template <class F>
-void accept_input_errors(F&& f) {
-  try {
-    f();
-  } catch (const InputError&) {
-  }
-}
-
-// a property that must hold for every accepted input (round trips); abort so libFuzzer
-// records the input
+// a property that must hold (round trips, whole messages); abort so libFuzzer records the input
 inline void check(bool ok, const char* what) {
   if (!ok) {
     std::fprintf(stderr, "fuzz property violated: %s\n", what);
     std::abort();
+  }
+}
+
+// runs f, swallowing InputError (a rejected input is a correct outcome) whose what() ends with
+// the whole message (a NUL byte from the input would cut the C string short)
+template <class F>
+void accept_input_errors(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    const size_t n = std::strlen(e.what()), m = e.message().size();
+    check(n >= m && e.message().compare(0, m, e.what() + (n - m)) == 0, "InputError::what() holds the whole message");
   }
 }
 

@@ -1,4 +1,4 @@
-// read_task on an arbitrary evaluator p-file. The files it names are looked up in a fresh
+// read_task on an arbitrary evaluator p-file, then apply_task_params on the task it gives. The files it names are looked up in a fresh
 // temporary folder (the working directory) holding only the small files of tests/data/fuzz_task,
 // so a relative name resolves to one of them or to nothing.
 #include <unistd.h>
@@ -43,7 +43,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = d2k::fuzz::text_of(data, size);
   d2k::fuzz::accept_input_errors([&] {
     const d2k::PFile p = d2k::PFile::parse(text, "task.p");
-    d2k::read_task(p);
+    const d2k::Task task = d2k::read_task(p);
+    // task parameters of values -1, 0, 1, 2 in turn (negative speeds, zero quaternions)
+    std::vector<d2k::Parameter> values(task.task_params.size());
+    for (size_t i = 0; i < values.size(); ++i) values[i] = {false, -1, 2, 2, i % 4};
+    d2k::apply_task_params(task, values, {"fuzz.l", 1, 1});
   });
   return 0;
 }

@@ -25,6 +25,7 @@ for t in "${@:-${all[@]}}"; do
   targets+=("$t")
 done
 
+command -v clang++ >/dev/null || { echo "$0: needs clang++ and libFuzzer (tools/setup.sh installs them)" >&2; exit 1; }
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${D2K_FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${D2K_FUZZ_JOBS:-$(nproc)}

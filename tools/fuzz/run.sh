@@ -34,13 +34,12 @@ declare -A max_len=([pfile]=8192 [component_db]=32768 [configuration]=8192 [popu
   [path_file]=4096 [polyhedra_file]=8192 [module_db]=8192 [robot]=8192 [task]=8192)
 
 start=$SECONDS
-# -O1 -g without NDEBUG: asserts stay on, and stack traces stay readable
+# -O1 without NDEBUG: asserts stay on; line tables (not full debug info, which doubles the
+# build time) keep stack traces readable
 mkdir -p "$build"
-if [[ ! -f $build/CMakeCache.txt ]]; then
-  cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DD2K_FUZZ=ON -DD2K_BUILD_TESTS=OFF >"$build/cmake.log" 2>&1 || { cat "$build/cmake.log" >&2; exit 1; }
-fi
+cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+  -DD2K_FUZZ=ON -DD2K_BUILD_TESTS=OFF >"$build/cmake.log" 2>&1 || { cat "$build/cmake.log" >&2; exit 1; }
 cmake --build "$build" -j"$jobs" --target "${targets[@]/#/fuzz_}" >"$build/build.log" 2>&1 ||
   { tail -50 "$build/build.log" >&2; echo "$0: build failed (log: $build/build.log)" >&2; exit 1; }
 built=$((SECONDS - start))

@@ -151,11 +151,13 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   for (size_t b = 0; b < mech.bodies.size(); ++b) {
     body_id[b] = mj_name2id(m, mjOBJ_BODY, mech.bodies[b].name.c_str());
     d.robot_body[body_id[b]] = 1;
+    // bodies are in preorder, so the base module's last one carries the rest (a rover's chassis)
+    if (mech.bodies[b].instance == 0) d.base_body = body_id[b];
   }
   for (const auto& pl : d.task->payloads) {
     const int id = mj_name2id(m, mjOBJ_BODY, ("payload_" + pl.label).c_str());
     const bool carried = id > 0 && m->body_parentid[id] != 0;
-    d.payload_body.push_back(carried ? id : -1);
+    d.payload_body.push_back(id > 0 ? id : -1);
     if (carried) d.robot_body[id] = 1;
   }
   for (const auto& beam : mech.beams) {

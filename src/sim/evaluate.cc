@@ -128,17 +128,20 @@ class Simulation {
           return;
         }
       }
+      // findBasePoses: the base alone, then everything with the chains at chainCost; the
+      // search is kinematic and outside the evaluation (no simulated time, steps or metrics)
       if (mobile) {
         run_phase(group, Phase::FindBase);
         run_phase(group, Phase::FindMech);
       }
-      if (!run_phase(group, Phase::Follow)) return;
+      if (!run_phase(group, Phase::Follow, mobile)) return;
     }
     ev_.completed = true;
   }
 
-  // one phase over one path group; false when the task stopped short
-  bool run_phase(const std::vector<const TaskPath*>& group, Phase phase) {
+  // one phase over one path group; false when the task stopped short. After a base search
+  // the robot starts the group at rest.
+  bool run_phase(const std::vector<const TaskPath*>& group, Phase phase, bool searched = false) {
     followers_.clear();
     paths_.clear();
     for (const TaskPath* p : group) {
@@ -158,6 +161,7 @@ class Simulation {
     stuck_.reset();
     const bool dynamic = t_.dynamic && phase == Phase::Follow;
     if (dynamic) {
+      if (searched) mju_zero(data_->qvel, m_->nv);
       mj_forward(m_, data_);
       Eigen::VectorXd q0(actuated_.size());
       for (size_t i = 0; i < actuated_.size(); ++i) q0[i] = data_->qpos[m_->jnt_qposadr[m_->dof_jntid[actuated_[i]]]];
@@ -220,16 +224,17 @@ class Simulation {
     return {jp_ * qvel, jr_ * qvel};
   }
 
-  // the moving frame of a relative path: a carried payload or the robot's base body
+  // the moving frame of a relative path: a carried payload or the robot's base link
   std::optional<FrameMotion> frame_of(const TaskPath& p) {
     if (p.spec.frame != PathFrame::relative) return std::nullopt;
-    int body = 1;
+    int body = d_.base_body;
     if (!p.relative_to.empty()) {
       for (size_t i = 0; i < t_.payloads.size(); ++i)
         if (t_.payloads[i].label == p.relative_to && d_.payload_body[i] > 0) body = d_.payload_body[i];
     }
     FrameMotion fm;
     fm.pose = body_pose(data_, body);
+    fm.com = Eigen::Map<const Eigen::Vector3d>(m_->body_ipos + 3 * body);
     mjtNum v[6];
     mj_objectVelocity(m_, data_, mjOBJ_BODY, body, v, 0);
     fm.twist.angular = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -252,6 +257,11 @@ class Simulation {
       const Twist cmd = followers_[f].compute_velocity(tcp, tw, t_.dt, frame_of(p));
       xdot_.segment<3>(6 * f) = cmd.linear;
       xdot_.segment<3>(6 * f + 3) = cmd.angular;
+    }
+    // baseFixed: a mobile base stays where the task put it (zero columns are inactive DOFs)
+    if (t_.base_fixed) {
+      for (const DesignDof& f : d_.dofs)
+        if (f.is_base) jac_.col(f.dof).setZero();
     }
     for (size_t i = 0; i < d_.dofs.size(); ++i) {
       const DesignDof& f = d_.dofs[i];
@@ -337,10 +347,12 @@ class Simulation {
       for (int i = 0; i < m_->nq; ++i) {
         if (!std::isfinite(data_->qpos[i])) throw Failure{"non-finite joint position at t = " + std::to_string(time_)};
       }
-      data_->time += dt;
+      if (sample) data_->time += dt;
     }
-    time_ += dt;
-    ++ev_.steps;
+    if (sample) {
+      time_ += dt;
+      ++ev_.steps;
+    }
   }
 
   const DesignDof& dof_info(int dof) const {

@@ -73,6 +73,8 @@ void validate(const PathSpec& spec) {
   if (spec.tol) require_positive(*spec.tol, "tol");
   if (spec.angle_tol) require_positive(*spec.angle_tol, "angleTol");
   if (spec.v_tol) require_positive(*spec.v_tol, "vTol");
+  if (spec.link_path && spec.frame != PathFrame::relative)
+    throw std::invalid_argument("path: computeLinkPath needs a relativePath");
   for (std::size_t i = 0; i < spec.points.size(); ++i) {
     const ViaPoint& p = spec.points[i];
     const std::string at = "via point " + std::to_string(i);
@@ -227,6 +229,7 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
 
   // once done the command is zero (hold); the TCP was slower than vTol
   Twist cmd;
+  Eigen::Vector3d link_v = Eigen::Vector3d::Zero();  // link_path: com velocity seen from the TCP, frame coordinates
   if (!done()) {
     // furthest projection onto the current segment
     const Segment s = segment();
@@ -288,13 +291,30 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
       const double rate = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d : 0;  // 1/s
       cmd.angular = angular_command(std::min(ang_cap, rate * th));
     }
+    if (spec_.link_path) {
+      // the com c seen from the TCP (its vector from the TCP, the TCP's orientation held):
+      // now q q^-1 (c - p) = c - p, at the target q q_t^-1 (c - p_t). It covers the same
+      // fraction of that line per step as the command covers of the TCP's remainder.
+      const Eigen::Vector3d c = f.com;
+      const Eigen::Vector3d goal = (q * t.orientation.conjugate()) * (c - t.position);
+      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d
+                                : th > 0 ? std::max(0.0, cmd.angular.dot(axis)) / th : 0.0;  // 1/s
+      link_v = frac * (goal - (c - p));
+    }
   }
   last_ = cmd;
 
   // world command: the frame's own motion at the TCP plus the rotated relative command
   Twist out;
-  out.linear = frame_v + R * cmd.linear;
   out.angular = f.twist.angular + R * cmd.angular;
+  if (spec_.link_path) {
+    // the TCP velocity that gives the com that velocity relative to the TCP's frame:
+    // c' - p' - w_tcp x (c - p) = link_v, with the frame at its measured motion
+    const Eigen::Vector3d c_w = f.pose * f.com;
+    out.linear = frame_v - (R * cmd.angular).cross(c_w - tcp.translation()) - R * link_v;
+  } else {
+    out.linear = frame_v + R * cmd.linear;
+  }
   return out;
 }
 

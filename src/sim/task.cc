@@ -81,9 +81,7 @@ void read_path(const PFile& p, const std::string& ctx, bool relative, Task& t) {
   path.tool_torque = p.get_vector(ctx, "toolTorque", Eigen::Vector3d::Zero());
   if (relative) {
     path.relative_to = p.get_string(ctx, "relativePayloadLabel", "");
-    if (p.get_flag(ctx, "computeLinkPath", false)) {
-      fail_at(p, ctx, "computeLinkPath", "expected computeLinkPath = 0: link-path following is not supported");
-    }
+    s.link_path = p.get_flag(ctx, "computeLinkPath", false);
   }
   t.paths.push_back(std::move(path));
 }

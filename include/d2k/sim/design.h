@@ -47,7 +47,8 @@ struct Design {
   std::vector<int> tcp_site;                   // MuJoCo site of each end effector
   std::vector<DesignDof> dofs;                 // every DOF in MuJoCo order
   std::vector<int> robot_body;                 // 1 for MuJoCo bodies of the robot or its payloads
-  std::vector<int> payload_body;               // MuJoCo body of each task payload, -1 if not carried
+  std::vector<int> payload_body;               // MuJoCo body of each task payload (carried or in the world)
+  int base_body = 0;  // MuJoCo body of the base link (the base module's last body; 0, the world, if it has none)
   std::vector<DesignBeam> beams;
   std::vector<std::vector<int>> body_distance;  // joints between two robot bodies (self-collision mode 1)
   double robot_mass = 0;                        // kg, without payloads

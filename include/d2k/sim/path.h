@@ -40,11 +40,15 @@ struct PathSpec {
   double max_omega_dot = 0;      // rad/s^2, largest change rate of the angular command (maxOmegaDot)
   double ki_multiplier = -1;     // 1/s, KImultiplier: ki = ki_multiplier * kp when > 0, else ki = 0
   PathFrame frame = PathFrame::world;  // coordinates of the via points
+  // computeLinkPath (relative paths only): between via points the frame link's centre of mass
+  // moves on a straight line as seen from the TCP, instead of the TCP on a straight line in
+  // the frame (docs/path.md)
+  bool link_path = false;
 };
 
 // checks that spec can be followed: at least one via point, finite positions, non-zero
-// quaternions, positive finite bounds, finite ki_multiplier, and for every via point
-// tolerances (its own or the path's) that are positive and finite
+// quaternions, positive finite bounds, finite ki_multiplier, link_path only on a relative
+// path, and for every via point tolerances (its own or the path's) that are positive and finite
 // @throws std::invalid_argument naming the first offending field, e.g.
 //   "path: vel must be positive and finite, found 0"
 void validate(const PathSpec& spec);
@@ -73,6 +77,7 @@ double braking_speed(double distance, double max_acc, double dt);
 struct FrameMotion {
   Pose pose = Pose::Identity();
   Twist twist;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // m, the frame link's centre of mass in its frame (link_path)
 };
 
 // the per-evaluation state of one path: which via point was reached last, which is targeted,
@@ -88,7 +93,9 @@ class PathFollower {
   // velocity command for the TCP for the next step of dt seconds (Darwin2K computeVel), in
   // world coordinates. tcp and tcp_velocity are the TCP's current pose and measured twist in
   // world coordinates. A relative path needs frame (the moving frame now); the command is
-  // then the frame's velocity at the TCP plus the rotated relative command.
+  // then the frame's velocity at the TCP plus the rotated relative command (with link_path,
+  // the linear part is changed so that the frame's com heads straight for its goal as seen
+  // from the TCP).
   // @throws std::invalid_argument when dt is not positive and finite, when a pose or twist is
   //   not finite, or when frame is given for a world path or missing for a relative one
   Twist compute_velocity(const Pose& tcp, const Twist& tcp_velocity, double dt,

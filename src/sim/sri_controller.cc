@@ -119,8 +119,8 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   if (active == 0 || m == 0) return result_;
 
   // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
-  svd_.compute(js_, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& sigma = svd_.singularValues();
+  decompose();
+  const auto& sigma = sigma_;
   const double s1 = sigma(0);
   if (!(s1 > 0)) return result_;
 
@@ -155,9 +155,9 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   for (Eigen::Index i = 0; i < r; ++i) gain_(i) = sigma(i) / (sigma(i) * sigma(i) + lam);
 
   // task part in weighted coordinates: y = V diag(gain) U^T xdot
-  tmp_k_.noalias() = svd_.matrixU().transpose() * xdot;
+  tmp_k_.noalias() = u_.transpose() * xdot;
   tmp_k_.array() *= gain_.array();
-  y_.noalias() = svd_.matrixV() * tmp_k_;
+  y_.noalias() = v_ * tmp_k_;
 
   // null-space joint-limit avoidance: y -= k (I - V_r V_r^T) S grad H
   if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
@@ -168,7 +168,7 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
     }
     if (grad_.norm() > params_.ignore_limit_thresh) {
       grad_.array() *= scale_.array();
-      const auto vr = svd_.matrixV().leftCols(r);
+      const auto vr = v_.leftCols(r);
       tmp_k_.head(r).noalias() = vr.transpose() * grad_;
       grad_.noalias() -= vr * tmp_k_.head(r);
       y_.noalias() -= params_.gradient_step_size * grad_;
@@ -192,6 +192,38 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   result_.rate = tmp_m_.norm();
   result_.rank = static_cast<int>(r);
   return result_;
+}
+
+void SriController::decompose() {
+  const Eigen::Index m = js_.rows(), n = js_.cols();
+  if (m > 6) {
+    svd_.compute(js_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    u_ = svd_.matrixU();
+    v_ = svd_.matrixV();
+    sigma_ = svd_.singularValues();
+    return;
+  }
+  // zero rows and columns add only zero singular values, whose vectors are never used
+  const Eigen::Index k = std::min(m, n);
+  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
+  if (n <= 6) {
+    a.topLeftCorner(m, n) = js_;
+  } else {
+    // Js^T = Q [R; 0], so Js = R^T Q1^T: the SVD of R^T = U S W^T gives V = Q [W; 0]
+    qr_.compute(js_.transpose());
+    a.topLeftCorner(m, m) = qr_.matrixQR().topRows(m).triangularView<Eigen::Upper>().transpose();
+  }
+  svd6_.compute(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  sigma_ = svd6_.singularValues().head(k);
+  u_ = svd6_.matrixU().topLeftCorner(m, k);
+  if (n <= 6) {
+    v_ = svd6_.matrixV().topLeftCorner(n, k);
+  } else {
+    qw_.setZero(n, 6);
+    qw_.topRows(m) = svd6_.matrixV().topRows(m);
+    qw_.applyOnTheLeft(qr_.householderQ());
+    v_ = qw_.leftCols(k);
+  }
 }
 
 void joint_limit_gradient(const Eigen::Ref<const Eigen::VectorXd>& q, const SriJoints& joints,

@@ -91,6 +91,9 @@ class SriController {
 
  private:
   const SriResult& fail(SriStatus s, Eigen::Index n);
+  // js_ = u_ diag(sigma_) v_^T (thin, decreasing): up to 6 rows by a fixed-size 6x6 SVD (of
+  // js_ padded with zeros, or of R^T from js_^T = Q R when there are more than 6 columns)
+  void decompose();
 
   SriParams params_;
   SriJoints joints_;
@@ -104,7 +107,13 @@ class SriController {
   // scratch reused across calls
   Eigen::VectorXd scale_;     // n: column scale 1/sqrt(cost), 0 for inactive DOFs
   Eigen::MatrixXd js_;        // m x n: J diag(scale)
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  Eigen::MatrixXd u_;         // m x k, k = min(m, n): left singular vectors of js_
+  Eigen::MatrixXd v_;         // n x k: right singular vectors
+  Eigen::VectorXd sigma_;     // k: singular values, decreasing
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;               // more than 6 rows
+  Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd6_;  // up to 6 rows
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;            // up to 6 rows, more than 6 columns
+  Eigen::Matrix<double, Eigen::Dynamic, 6> qw_;         // n x 6: Q [W; 0]
   Eigen::VectorXd gain_;      // min(m, n): sigma_i / (sigma_i^2 + lambda)
   Eigen::VectorXd tmp_m_;     // m
   Eigen::VectorXd tmp_k_;     // min(m, n)

@@ -11,6 +11,10 @@ namespace {
 
 // singular values below this fraction of the largest count as exact zeros
 constexpr double kRankTol = 1e-9;
+// one-sided Jacobi: columns count as orthogonal when their cosine is below this; at most this
+// many sweeps (convergence is quadratic: from the identity a 6x6 takes about six)
+constexpr double kOrthoTol = 1e-12;
+constexpr int kMaxSweeps = 60;
 
 bool non_negative(double x) { return std::isfinite(x) && x >= 0; }
 
@@ -196,33 +200,51 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
 
 void SriController::decompose() {
   const Eigen::Index m = js_.rows(), n = js_.cols();
-  if (m > 6) {
-    svd_.compute(js_, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    u_ = svd_.matrixU();
-    v_ = svd_.matrixV();
-    sigma_ = svd_.singularValues();
-    return;
+  // Hestenes: rotate pairs of columns of G = Js^T W until all are orthogonal; then
+  // Js = W diag(|g_i|) (g_i / |g_i|)^T. The Jacobian moves little per step, so starting from the
+  // last W one or two sweeps finish it (from the identity it takes about six).
+  if (w_.rows() != m) w_.setIdentity(m, m);
+  g_.noalias() = js_.transpose() * w_;
+  auto rotate = [](Eigen::MatrixXd& x, Eigen::Index i, Eigen::Index j, double c, double s) {
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+      const double p = x(r, i), q = x(r, j);
+      x(r, i) = c * p - s * q;
+      x(r, j) = s * p + c * q;
+    }
+  };
+  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+    bool rotated = false;
+    for (Eigen::Index i = 0; i + 1 < m; ++i) {
+      for (Eigen::Index j = i + 1; j < m; ++j) {
+        const double a = g_.col(i).squaredNorm(), b = g_.col(j).squaredNorm(), c = g_.col(i).dot(g_.col(j));
+        if (!(std::abs(c) > kOrthoTol * std::sqrt(a * b))) continue;
+        rotated = true;
+        // the smaller root t of t^2 + 2 zeta t - 1 = 0 zeroes the pair's inner product
+        const double zeta = (b - a) / (2 * c);
+        const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+        const double cs = 1 / std::sqrt(1 + t * t);
+        rotate(g_, i, j, cs, cs * t);
+        rotate(w_, i, j, cs, cs * t);
+      }
+    }
+    if (!rotated) break;
   }
-  // zero rows and columns add only zero singular values, whose vectors are never used
   const Eigen::Index k = std::min(m, n);
-  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
-  if (n <= 6) {
-    a.topLeftCorner(m, n) = js_;
-  } else {
-    // Js^T = Q [R; 0], so Js = R^T Q1^T: the SVD of R^T = U S W^T gives V = Q [W; 0]
-    qr_.compute(js_.transpose());
-    a.topLeftCorner(m, m) = qr_.matrixQR().topRows(m).triangularView<Eigen::Upper>().transpose();
-  }
-  svd6_.compute(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  sigma_ = svd6_.singularValues().head(k);
-  u_ = svd6_.matrixU().topLeftCorner(m, k);
-  if (n <= 6) {
-    v_ = svd6_.matrixV().topLeftCorner(n, k);
-  } else {
-    qw_.setZero(n, 6);
-    qw_.topRows(m) = svd6_.matrixV().topRows(m);
-    qw_.applyOnTheLeft(qr_.householderQ());
-    v_ = qw_.leftCols(k);
+  order_.resize(static_cast<std::size_t>(m));
+  for (Eigen::Index i = 0; i < m; ++i) order_[static_cast<std::size_t>(i)] = i;
+  std::sort(order_.begin(), order_.end(), [&](Eigen::Index x, Eigen::Index y) {
+    const double nx = g_.col(x).squaredNorm(), ny = g_.col(y).squaredNorm();
+    return nx > ny || (nx == ny && x < y);
+  });
+  sigma_.resize(k);
+  u_.resize(m, k);
+  v_.resize(n, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+    sigma_(i) = g_.col(c).norm();
+    u_.col(i) = w_.col(c);
+    if (sigma_(i) > 0) v_.col(i) = g_.col(c) / sigma_(i);
+    else v_.col(i).setZero();
   }
 }
 

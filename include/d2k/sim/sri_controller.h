@@ -91,8 +91,8 @@ class SriController {
 
  private:
   const SriResult& fail(SriStatus s, Eigen::Index n);
-  // js_ = u_ diag(sigma_) v_^T (thin, decreasing): up to 6 rows by a fixed-size 6x6 SVD (of
-  // js_ padded with zeros, or of R^T from js_^T = Q R when there are more than 6 columns)
+  // js_ = u_ diag(sigma_) v_^T (thin, decreasing) by one-sided Jacobi rotations of the columns
+  // of js_^T w_, w_ warm-started from the previous call (docs/controllers.md)
   void decompose();
 
   SriParams params_;
@@ -110,10 +110,9 @@ class SriController {
   Eigen::MatrixXd u_;         // m x k, k = min(m, n): left singular vectors of js_
   Eigen::MatrixXd v_;         // n x k: right singular vectors
   Eigen::VectorXd sigma_;     // k: singular values, decreasing
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;               // more than 6 rows
-  Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>> svd6_;  // up to 6 rows
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr_;            // up to 6 rows, more than 6 columns
-  Eigen::Matrix<double, Eigen::Dynamic, 6> qw_;         // n x 6: Q [W; 0]
+  Eigen::MatrixXd w_;         // m x m orthogonal: the rotations so far (the left singular vectors)
+  Eigen::MatrixXd g_;         // n x m: js_^T w_, its columns made orthogonal
+  std::vector<Eigen::Index> order_;  // columns of g_ by decreasing norm
   Eigen::VectorXd gain_;      // min(m, n): sigma_i / (sigma_i^2 + lambda)
   Eigen::VectorXd tmp_m_;     // m
   Eigen::VectorXd tmp_k_;     // min(m, n)

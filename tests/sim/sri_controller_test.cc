@@ -471,3 +471,34 @@ TEST(StuckDetector, FiresAfterTheWindowAndNotBefore) {
 
 }  // namespace
 }  // namespace d2k
+
+namespace d2k {
+namespace {
+
+// the decomposition is warm-started from the previous call: along a slowly changing Jacobian,
+// and after a jump in it, every solve still equals the (damped) pseudo-inverse, for wide
+// (6 x 9), square, tall (6 x 3) and two-tool (12 x 14) tasks
+TEST(SriController, WarmStartedDecompositionStaysThePseudoInverse) {
+  for (const auto& [m, n] : {std::pair<int, int>{6, 9}, {6, 6}, {6, 3}, {12, 14}}) {
+    std::srand(7);
+    const Eigen::MatrixXd J0 = Eigen::MatrixXd::Random(m, n) + 2 * Eigen::MatrixXd::Identity(m, n);
+    const Eigen::MatrixXd dJ = 0.01 * Eigen::MatrixXd::Random(m, n);
+    SriController c(no_gradient(), free_joints(n));
+    for (int step = 0; step < 60; ++step) {
+      // at step 20 a jump the previous rotations do not fit
+      const Eigen::MatrixXd J = J0 + step * dJ + (step >= 20 ? 0.5 : 0.0) * Eigen::MatrixXd::Identity(m, n).reverse();
+      const Eigen::VectorXd xdot = Eigen::VectorXd::Random(m);
+      const SriResult& r = c.solve(J, xdot, Eigen::VectorXd::Zero(n));
+      ASSERT_TRUE(r.ok());
+      // damped least squares (J^T J + lambda I)^-1 J^T xdot at the damping it chose
+      const Eigen::VectorXd ref =
+          r.lambda > 0 ? Eigen::VectorXd((J.transpose() * J + r.lambda * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(J.transpose() * xdot))
+                       : Eigen::VectorXd(J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(xdot));
+      ASSERT_LT((r.qdot - ref).norm(), 1e-10 * ref.norm()) << m << "x" << n << " step " << step;
+      ASSERT_EQ(r.rank, std::min(m, n));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace d2k

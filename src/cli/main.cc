@@ -16,11 +16,14 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"synth", "synthesize robots for a task: the population manager (default: the bundled arm task)",
        "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget EVALUATIONS] [--quiet]\n"
+       "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
        "  files whatever the thread count. Writes DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv,\n"
        "  DIR/pm.p (a copy of PM.p) and the feasibly-optimal designs as .l and MJCF in DIR/optimal/\n"
        "  (default DIR: out). `d2k report DIR` makes a page of the run.\n"
+       "  After every batch DIR/checkpoint.json holds the run's state: --resume continues a run that\n"
+       "  was killed, losing only the designs in flight, and ends with the files the whole run gives.\n"
        "  Without PM.p it runs tasks/arm_path/pm.p, which finishes in about a minute on two cores.\n",
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",

@@ -24,8 +24,12 @@ long long integer_option(const Options& o, const std::string& name, long long fa
 }  // namespace
 
 int run_synth(const Args& args) {
-  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget"}, {"--quiet"});
+  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget"}, {"--quiet", "--resume"});
   if (o.positional.size() > 1) throw UsageError("expected at most one pm p-file");
+  const bool resume = o.has("--resume");
+  if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget"))) {
+    throw UsageError("--resume continues the run in --out with its own pm file, seed and budget: give only --out, --threads, --quiet");
+  }
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
   so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0));
@@ -33,8 +37,8 @@ int run_synth(const Args& args) {
   so.out_dir = o.get("--out", "out");
   if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1));
   so.progress = !o.has("--quiet");
-  if (o.positional.empty()) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
-  const SynthSummary s = synthesize(pm, so);
+  if (o.positional.empty() && !resume) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
+  const SynthSummary s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);
   if (so.progress && isatty(2)) std::fprintf(stderr, "\n");
   std::printf("stopped: %s\n", s.stop.c_str());
   std::printf("%lld evaluations in %.1f s (%.0f/s on %s threads; evaluation %.0f%% of thread time)\n",

@@ -22,6 +22,15 @@ RequirementTracker::RequirementTracker(const PmSettings& settings)
       last_group_(last_group_of(settings)),
       scoring_(settings.metrics, settings.selection_mode, start_group_of(settings)) {}
 
+RequirementTracker::RequirementTracker(const PmSettings& settings, const TrackerState& state)
+    : settings_(settings),
+      last_group_(last_group_of(settings)),
+      scoring_(settings.metrics, settings.selection_mode, state.group),
+      next_index_(state.next_index),
+      group_start_(state.group_start),
+      first_feasible_(state.first_feasible),
+      stopped_(state.stopped) {}
+
 TrackerEvent RequirementTracker::observe(std::int64_t index, const std::vector<double>& raw) {
   assert(!stopped_ && index == next_index_);
   next_index_ = index + 1;

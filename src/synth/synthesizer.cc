@@ -6,9 +6,12 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <fcntl.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <unordered_set>
@@ -20,6 +23,7 @@
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
+#include "d2k/synth/checkpoint.h"
 #include "d2k/synth/design_rules.h"
 #include "d2k/synth/filters.h"
 #include "d2k/synth/module_db.h"
@@ -46,9 +50,28 @@ std::string fixed(double v, int digits = 4) {
   return buf;
 }
 
+// appends to a file with one write(2), so a killed run leaves whole rows (but for a rare cut at a
+// page boundary, which a resume truncates away: the checkpoint counts the rows that belong)
+void append_to_file(const std::string& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+    }
+    done += static_cast<size_t>(n);
+  }
+  ::close(fd);
+}
+
 class Synthesizer {
  public:
-  Synthesizer(const std::string& pm_file, const SynthOptions& o) : opt_(o), pfile_(PFile::read(pm_file)) {
+  Synthesizer(const std::string& pm_file, const SynthOptions& o, std::optional<Checkpoint> resume)
+      : opt_(o), pm_text_(read_text_file(pm_file)), pfile_(PFile::parse(pm_text_, pm_file)), resume_(std::move(resume)) {
     s_ = read_pm_settings(pfile_);
     if (s_.eval_type != "pathEvaluator") {
       throw InputError(pfile_.value_location("", "evalType"),
@@ -80,71 +103,35 @@ class Synthesizer {
     if (!fs::exists(copy) || !fs::equivalent(pm_file, copy)) {
       fs::copy_file(pm_file, copy, fs::copy_options::overwrite_existing);
     }
+    pm_file_ = fs::absolute(pm_file).lexically_normal().string();
   }
 
   SynthSummary run() {
     start_ = Clock::now();
-    log_ = std::string("index,birth,group,status,feasible");
-    for (const auto& m : s_.metrics) log_ += "," + m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
-    log_ += ",modules,reason\n";
-    RequirementTracker tracker(s_);
+    RequirementTracker tracker = resume_ ? restore(*resume_) : RequirementTracker(s_);
     tracker_ = &tracker;
-
-    initial_population();
-    if (s_.save_and_quit_after_creation) {
-      write_population("initPop.l", pop_);
-      return summary("saveAndQuitAfterCreation");
+    if (!resume_) {
+      std::string header = "index,birth,group,status,feasible";
+      for (const auto& m : s_.metrics)
+        header += "," + m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
+      write_file_atomically(log_path(), header + ",modules,reason\n");
+      create_initial_population();
+      save_checkpoint();
     }
-    // decimate stochastically to popSize
-    {
-      Rng rng = Rng::derive(opt_.seed, kDeleteStream);
-      const auto scores = score_population(tracker.scoring(), raws());
-      const auto kept = decimate(relative_fitness(scores.log_fitness), feasibly_optimal_set(scores), s_.pop_size, rng);
-      std::vector<Individual> next;
-      for (size_t i : kept) next.push_back(std::move(pop_[i]));
-      pop_ = std::move(next);
-      rebuild_hashes();
+    if (phase_ == RunPhase::Initial) {
+      evaluate_initial_population();
+      if (s_.save_and_quit_after_creation && !stop_) {
+        write_population("initPop.l", pop_);
+        stop_ = "saveAndQuitAfterCreation";
+      } else if (!stop_) {
+        decimate_to_pop_size(Rng::derive(opt_.seed, kDeleteStream));
+        if (s_.save_after_decimation) write_population("init.l", pop_);
+        phase_ = RunPhase::Steady;
+        save_checkpoint();
+      }
     }
-    if (s_.save_after_decimation) write_population("init.l", pop_);
-
-    while (!stop_) {
-      std::vector<Individual> batch;
-      const auto scores = score_population(tracker.scoring(), raws());
-      const std::vector<double> fitness = relative_fitness(scores.log_fitness);
-      for (int k = 0; k < kBatchSize; ++k) {
-        const std::uint64_t birth = next_birth_++;
-        Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
-        std::optional<Configuration> child;
-        for (int attempt = 0; attempt < 20 && !child; ++attempt) {
-          if (opt_.random_search) {
-            Configuration c = create(birth + (static_cast<std::uint64_t>(attempt) << 40));
-            if (acceptable(c, batch)) child = std::move(c);
-            continue;
-          }
-          const size_t a = select_parent(fitness, rng), b = select_parent(fitness, rng);
-          Configuration c = reproduce(pop_[a].config, pop_[b].config, s_.operators, modules_, rng,
-                                      adaptive_mutation_scale(s_.operators, birth, s_.pop_size));
-          if (acceptable(c, batch)) child = std::move(c);
-        }
-        if (child) batch.push_back(Individual{std::move(*child), {}, birth, false, ""});
-      }
-      if (batch.empty()) {
-        stop_ = "no new design could be created (all duplicates or filtered out)";
-        break;
-      }
-      evaluate_batch(batch);
-      for (auto& ind : batch) {
-        if (stop_) break;
-        insert(std::move(ind));
-      }
-      log_periodically();
-    }
-    write_population("pop.l", pop_);
-    write_optimal("optimal.l");
-    write_log();
-    SynthSummary sum = summary(*stop_);
-    sum.exported = export_optimal();
-    return sum;
+    while (!stop_) steady_batch();
+    return finish();
   }
 
  private:
@@ -184,7 +171,9 @@ class Synthesizer {
     return c;
   }
 
-  void initial_population() {
+  // the initial population (tutorial: initPopSize designs from the kernels, or readPopulation):
+  // designs that carry fitness join at once, the others wait in pending_ for evaluation
+  void create_initial_population() {
     if (s_.read_population) {
       for (auto& e : read_population(s_.pop_filename)) {
         Individual ind{std::move(e.config), {}, next_birth_++, false, ""};
@@ -192,39 +181,168 @@ class Synthesizer {
           ind.raw = e.metrics;
           ind.failed = std::any_of(ind.raw.begin(), ind.raw.end(), [](double v) { return std::isnan(v); });
           observe(ind);
+          hashes_.insert(ind.config);
           pop_.push_back(std::move(ind));
         } else {
           pending_.push_back(std::move(ind));
         }
       }
-    } else {
-      std::vector<Individual> batch;
-      int tries = 0;
-      while (static_cast<int>(batch.size()) < s_.init_pop_size) {
-        if (tries++ >= s_.creation_timeout) {
-          throw InputError({pfile_.file(), 0, 0},
-                           "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs within creationTimeout = " +
-                               std::to_string(s_.creation_timeout) + " attempts, found only " + std::to_string(batch.size()));
-        }
-        const std::uint64_t birth = next_birth_++;
-        Configuration c = create(birth);
-        if (acceptable(c, batch)) batch.push_back(Individual{std::move(c), {}, birth, false, ""});
-      }
-      pending_ = std::move(batch);
+      return;
     }
-    for (size_t i = 0; i < pending_.size() && !stop_; i += kBatchSize) {
-      std::vector<Individual> part(std::make_move_iterator(pending_.begin() + i),
-                                   std::make_move_iterator(pending_.begin() + std::min(pending_.size(), i + kBatchSize)));
+    int tries = 0;
+    while (static_cast<int>(pending_.size()) < s_.init_pop_size) {
+      if (tries++ >= s_.creation_timeout) {
+        throw InputError({pfile_.file(), 0, 0},
+                         "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs within creationTimeout = " +
+                             std::to_string(s_.creation_timeout) + " attempts, found only " + std::to_string(pending_.size()));
+      }
+      const std::uint64_t birth = next_birth_++;
+      Configuration c = create(birth);
+      if (acceptable(c, pending_)) pending_.push_back(Individual{std::move(c), {}, birth, false, ""});
+    }
+  }
+
+  // evaluates pending_ a batch at a time, with a checkpoint after each
+  void evaluate_initial_population() {
+    while (!pending_.empty() && !stop_) {
+      const size_t n = std::min<size_t>(pending_.size(), kBatchSize);
+      std::vector<Individual> part(std::make_move_iterator(pending_.begin()),
+                                   std::make_move_iterator(pending_.begin() + static_cast<long>(n)));
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(n));
       evaluate_batch(part);
       for (auto& ind : part) {
         observe(ind);
         hashes_.insert(ind.config);
         pop_.push_back(std::move(ind));
       }
+      save_checkpoint();
       progress();
     }
     pending_.clear();
   }
+
+  // stochastic decimation to popSize; the feasibly-optimal set stays
+  void decimate_to_pop_size(Rng rng) {
+    const auto scores = score_population(tracker_->scoring(), raws());
+    const auto kept = decimate(relative_fitness(scores.log_fitness), feasibly_optimal_set(scores), s_.pop_size, rng);
+    std::vector<Individual> next;
+    for (size_t i : kept) next.push_back(std::move(pop_[i]));
+    pop_ = std::move(next);
+    rebuild_hashes();
+  }
+
+  // one batch of the steady-state loop: kBatchSize children bred, evaluated, inserted
+  void steady_batch() {
+    std::vector<Individual> batch;
+    const auto scores = score_population(tracker_->scoring(), raws());
+    const std::vector<double> fitness = relative_fitness(scores.log_fitness);
+    for (int k = 0; k < kBatchSize; ++k) {
+      const std::uint64_t birth = next_birth_++;
+      Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
+      std::optional<Configuration> child;
+      for (int attempt = 0; attempt < 20 && !child; ++attempt) {
+        if (opt_.random_search) {
+          Configuration c = create(birth + (static_cast<std::uint64_t>(attempt) << 40));
+          if (acceptable(c, batch)) child = std::move(c);
+          continue;
+        }
+        const size_t a = select_parent(fitness, rng), b = select_parent(fitness, rng);
+        Configuration c = reproduce(pop_[a].config, pop_[b].config, s_.operators, modules_, rng,
+                                    adaptive_mutation_scale(s_.operators, birth, s_.pop_size));
+        if (acceptable(c, batch)) child = std::move(c);
+      }
+      if (child) batch.push_back(Individual{std::move(*child), {}, birth, false, ""});
+    }
+    if (batch.empty()) {
+      stop_ = "no new design could be created (all duplicates or filtered out)";
+      return;
+    }
+    evaluate_batch(batch);
+    for (auto& ind : batch) {
+      if (stop_) break;
+      insert(std::move(ind));
+    }
+    log_periodically();
+    save_checkpoint();
+  }
+
+  SynthSummary finish() {
+    write_population("pop.l", pop_);
+    write_optimal("optimal.l");
+    phase_ = RunPhase::Finished;
+    save_checkpoint();
+    SynthSummary sum = summary(*stop_);
+    sum.exported = export_optimal();
+    return sum;
+  }
+
+  std::string log_path() const { return (fs::path(opt_.out_dir) / "evaluations.csv").string(); }
+
+  // evaluations.csv gets the rows of the evaluations since the last flush
+  void flush_log() {
+    if (log_.empty()) return;
+    append_to_file(log_path(), log_);
+    log_.clear();
+  }
+
+  // the commit point of a batch: the log rows first, then the state that counts them
+  void save_checkpoint() {
+    flush_log();
+    Checkpoint c;
+    c.pm_file = pm_file_;
+    c.pm_hash = text_hash(pm_text_);
+    c.seed = opt_.seed;
+    c.budget = opt_.budget;
+    c.random_search = opt_.random_search;
+    c.phase = phase_;
+    c.population = pop_;
+    c.pending = pending_;
+    c.next_birth = next_birth_;
+    c.evaluations = evaluations_;
+    c.tracker = tracker_->state();
+    c.last_pop_log = last_pop_log_;
+    c.last_optimal_log = last_optimal_log_;
+    c.elapsed_seconds = elapsed();
+    c.evaluation_seconds = eval_seconds_;
+    c.stop = stop_.value_or("");
+    write_file_atomically((fs::path(opt_.out_dir) / "checkpoint.json").string(), checkpoint_text(c));
+  }
+
+  // the state of a checkpoint, checked against this run's settings; evaluations.csv cut to the
+  // rows it counts
+  RequirementTracker restore(const Checkpoint& c) {
+    const std::string where = (fs::path(opt_.out_dir) / "checkpoint.json").string();
+    const auto bad = [&](const std::string& what) { throw InputError({where, 0, 0}, "expected " + what); };
+    const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
+    if (std::find(groups.begin(), groups.end(), c.tracker.group) == groups.end()) bad("a requirement group of the pm file");
+    if (c.tracker.next_index != c.evaluations) bad("the tracker to count every evaluation");
+    for (const auto* list : {&c.population, &c.pending})
+      for (const auto& ind : *list)
+        if (ind.raw.size() != (list == &c.population ? s_.metrics.size() : 0)) bad("one value per metric for every design");
+    phase_ = c.phase;
+    pop_ = c.population;
+    pending_ = c.pending;
+    next_birth_ = c.next_birth;
+    evaluations_ = c.evaluations;
+    last_pop_log_ = c.last_pop_log;
+    last_optimal_log_ = c.last_optimal_log;
+    elapsed_before_ = c.elapsed_seconds;
+    eval_seconds_ = c.evaluation_seconds;
+    if (c.phase == RunPhase::Finished) stop_ = c.stop;
+    rebuild_hashes();
+    // the header and the rows the checkpoint counts; rows of the batch in flight go
+    const std::string text = read_text_file(log_path());
+    size_t end = 0;
+    for (std::int64_t row = 0; row <= c.evaluations; ++row) {
+      const size_t nl = text.find('\n', end);
+      if (nl == std::string::npos) bad(std::to_string(c.evaluations) + " rows in " + log_path());
+      end = nl + 1;
+    }
+    if (end != text.size()) write_file_atomically(log_path(), text.substr(0, end));
+    return RequirementTracker(s_, c.tracker);
+  }
+
+  double elapsed() const { return elapsed_before_ + std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   std::vector<double> raw_values(const Evaluation& e) const {
     std::vector<double> raw;
@@ -274,7 +392,6 @@ class Synthesizer {
     log_ += "," + reason + "\n";
     ++evaluations_;
     if (ev.stop) stop_ = stop_text(*ev.stop);
-    if (ev.advanced) group_advanced_ = true;
     return ev;
   }
 
@@ -328,13 +445,7 @@ class Synthesizer {
       hashes_.insert(ind.config);
       pop_.push_back(std::move(ind));
     }
-    Rng rng = Rng::derive(opt_.seed, next_birth_ + kDeleteStream);
-    const auto scores = score_population(tracker_->scoring(), raws());
-    const auto kept = decimate(relative_fitness(scores.log_fitness), feasibly_optimal_set(scores), s_.pop_size, rng);
-    std::vector<Individual> next;
-    for (size_t i : kept) next.push_back(std::move(pop_[i]));
-    pop_ = std::move(next);
-    rebuild_hashes();
+    decimate_to_pop_size(Rng::derive(opt_.seed, next_birth_ + kDeleteStream));
   }
 
   std::vector<PopulationEntry> entries(const std::vector<Individual>& inds) const {
@@ -365,8 +476,6 @@ class Synthesizer {
 
   void write_optimal(const std::string& name) const { write_population(name, optimal_set()); }
 
-  void write_log() const { write_file_atomically((fs::path(opt_.out_dir) / "evaluations.csv").string(), log_); }
-
   void log_periodically() {
     const std::int64_t n = evaluations_;
     if (s_.log_population) {
@@ -387,13 +496,12 @@ class Synthesizer {
     } else if (!s_.log_all_optimal_sets) {
       write_optimal("optimal.l");
     }
-    write_log();
     progress();
   }
 
   void progress() {
     if (!opt_.progress) return;
-    const double secs = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double secs = elapsed();
     const double rate = secs > 0 ? evaluations_ / secs : 0;
     const std::int64_t budget = s_.debug_limit > 0 ? s_.debug_limit : s_.max_individuals;
     std::string best;
@@ -451,13 +559,15 @@ class Synthesizer {
     sum.evaluations = evaluations_;
     sum.group = tracker_->group();
     sum.stop = why;
-    sum.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    sum.seconds = elapsed();
     sum.evaluation_seconds = eval_seconds_;
     return sum;
   }
 
   SynthOptions opt_;
+  std::string pm_text_;
   PFile pfile_;
+  std::string pm_file_;  // absolute
   PmSettings s_;
   std::vector<std::unique_ptr<CfgFilter>> filters_;
   Task task_;
@@ -469,23 +579,50 @@ class Synthesizer {
   std::vector<Workspace> workspaces_;
   ModelCache cache_{512};
   RequirementTracker* tracker_ = nullptr;
+  std::optional<Checkpoint> resume_;
+  RunPhase phase_ = RunPhase::Initial;
   std::vector<Individual> pop_, pending_;
   std::unordered_set<Configuration> hashes_;
   std::uint64_t next_birth_ = 0;
   std::int64_t evaluations_ = 0;
   std::optional<std::string> stop_;
-  bool group_advanced_ = false;
   std::int64_t last_pop_log_ = -1, last_optimal_log_ = -1;
-  std::string log_;
+  std::string log_;  // evaluations.csv rows not yet flushed
   double eval_seconds_ = 0;
   double next_report_ = 0;  // s since start: next progress line when not on a terminal
   Clock::time_point start_;
+  double elapsed_before_ = 0;  // s of the run before a resume
 };
 
 }  // namespace
 
 SynthSummary synthesize(const std::string& pm_file, const SynthOptions& options) {
-  return Synthesizer(pm_file, options).run();
+  return Synthesizer(pm_file, options, std::nullopt).run();
+}
+
+SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& options) {
+  const std::string path = (fs::path(out_dir) / "checkpoint.json").string();
+  if (!fs::exists(path)) {
+    throw InputError({path, 0, 0}, "expected the checkpoint of a d2k synth run, found no file (a run killed before "
+                                   "its first batch has nothing to resume: start it again)");
+  }
+  Checkpoint c = read_checkpoint(path);
+  if (c.pm_hash != text_hash(read_text_file(c.pm_file))) {
+    throw InputError({path, 0, 0}, "expected the pm p-file " + c.pm_file + " unchanged since the run began");
+  }
+  SynthOptions o = options;
+  o.out_dir = out_dir;
+  o.seed = c.seed;
+  o.budget = c.budget;
+  o.random_search = c.random_search;
+  // temp files of writes the kill cut short (write_file_atomically names them NAME.tmp.PID)
+  for (const auto& dir : {fs::path(out_dir), fs::path(out_dir) / "optimal"}) {
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& f : fs::directory_iterator(dir))
+      if (f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path());
+  }
+  const std::string pm = c.pm_file;
+  return Synthesizer(pm, o, std::move(c)).run();
 }
 
 }  // namespace d2k

@@ -27,10 +27,22 @@ struct TrackerEvent {
   std::optional<StopReason> stop;  // the run ends with this evaluation
 };
 
+// where the clock stands, for a checkpoint
+struct TrackerState {
+  int group = 0;                                // requirement group in force
+  std::int64_t next_index = 0;                  // index of the next evaluation
+  std::int64_t group_start = 0;                 // index of the group's first evaluation
+  std::optional<std::int64_t> first_feasible;   // of the first design feasible for the group
+  bool stopped = false;
+};
+
 class RequirementTracker {
  public:
   // starts in group reqStartGroup (req mode; weightedSum has the one group 0)
   explicit RequirementTracker(const PmSettings& settings);
+  // continues from a saved state
+  // @pre state.group is one of the settings' groups, state came from state() under these settings
+  RequirementTracker(const PmSettings& settings, const TrackerState& state);
 
   // counts one finished evaluation. index: 0 for the run's first evaluation (initial population
   // included), then consecutive; raw holds one value per metric (NaN for a failed one).
@@ -46,6 +58,7 @@ class RequirementTracker {
   // index of the first design feasible for the current group evaluated since it began
   std::optional<std::int64_t> first_feasible() const { return first_feasible_; }
   bool stopped() const { return stopped_; }
+  TrackerState state() const { return {group(), next_index_, group_start_, first_feasible_, stopped_}; }
 
  private:
   PmSettings settings_;

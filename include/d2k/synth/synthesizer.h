@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "d2k/model/configuration.h"
-#include "d2k/sim/evaluation.h"
+#include "d2k/synth/individual.h"
 
 namespace d2k {
 
@@ -26,14 +26,6 @@ struct SynthOptions {
 
 // designs created per batch: fixed, so results do not depend on the thread count
 constexpr int kBatchSize = 16;
-
-struct Individual {
-  Configuration config;
-  std::vector<double> raw;  // one value per pm metric, NaN when the evaluation failed
-  std::uint64_t birth = 0;  // creation index
-  bool failed = false;
-  std::string reason;       // of a failed or incomplete evaluation
-};
 
 struct SynthSummary {
   std::vector<Individual> population;
@@ -51,7 +43,15 @@ struct SynthSummary {
 // pop.l (or popNNNN.l), optimal.l (or optimalNNNN.l), initPop.l / init.l when asked,
 // evaluations.csv (one row per evaluation, with the design's module types), pm.p (a copy of
 // pm_file, for d2k report) and optimal/ (each optimal design as .l and MJCF)
+// checkpoint.json (the state after the last batch, see checkpoint.h) is written after every
+// batch; so is evaluations.csv, appended.
 // @throws InputError for bad input files; designs that fail are failed evaluations
 SynthSummary synthesize(const std::string& pm_file, const SynthOptions& options);
+
+// continues the run in out_dir from its checkpoint.json, with the run's own pm file, seed,
+// budget and search mode (options gives the threads and progress only): the files come out as
+// the uninterrupted run would have written them; a finished run is finished again
+// @throws InputError when the checkpoint is missing or malformed, or the pm file changed
+SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& options);
 
 }  // namespace d2k

@@ -1,0 +1,50 @@
+// The pm's state between two batches, written atomically to OUT/checkpoint.json after each one,
+// so that `d2k synth --resume` continues a killed run exactly: every random draw derives from
+// the seed and a birth index, so the population, the counters and the requirement clock are
+// the whole state. The format is in docs/synthesis-runs.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "d2k/synth/individual.h"
+#include "d2k/synth/requirement_tracker.h"
+
+namespace d2k {
+
+enum class RunPhase {
+  Initial,   // evaluating the initial population: population done, pending still to evaluate
+  Steady,    // the steady-state loop
+  Finished,  // stopped; stop says why
+};
+
+struct Checkpoint {
+  std::string pm_file;             // the pm p-file, absolute
+  std::uint64_t pm_hash = 0;       // of its text: a resume refuses a changed file
+  std::uint64_t seed = 0;
+  std::optional<int> budget;       // --budget of the run
+  bool random_search = false;
+  RunPhase phase = RunPhase::Initial;
+  std::vector<Individual> population;
+  std::vector<Individual> pending;  // Initial: created, not yet evaluated
+  std::uint64_t next_birth = 0;
+  std::int64_t evaluations = 0;     // rows of evaluations.csv that belong to the run
+  TrackerState tracker;
+  std::int64_t last_pop_log = -1, last_optimal_log = -1;  // popNNNN/optimalNNNN files written
+  double elapsed_seconds = 0;       // wall clock before this session
+  double evaluation_seconds = 0;    // evaluation time summed over threads
+  std::string stop;                 // Finished: why
+};
+
+// FNV-1a of a text
+std::uint64_t text_hash(const std::string& text);
+
+std::string checkpoint_text(const Checkpoint& c);
+// @throws InputError naming the file (and line and column for malformed JSON)
+Checkpoint parse_checkpoint(const std::string& text, const std::string& file);
+// @throws InputError as parse_checkpoint, or when the file cannot be read
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace d2k

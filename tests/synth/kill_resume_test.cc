@@ -1,0 +1,179 @@
+// Crash and resume: `d2k synth` killed with SIGKILL at random moments never leaves a damaged
+// file, and `d2k synth --resume` (killed again, sometimes) ends with the very files of the
+// uninterrupted run: pop.l, optimal.l, init.l and evaluations.csv byte for byte.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "d2k/io/configuration_file.h"
+#include "d2k/io/input_error.h"
+#include "d2k/synth/checkpoint.h"
+
+namespace d2k {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kPm = D2K_SOURCE_DIR "/tests/data/synth_run/pm.p";
+const char* const kFiles[] = {"pop.l", "optimal.l", "init.l", "evaluations.csv"};
+
+pid_t start(const std::vector<std::string>& args) {
+  std::fflush(stdout);  // or the child writes our buffer again
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(D2K_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    freopen("/dev/null", "w", stdout);
+    execv(D2K_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// when to kill: once the run's checkpoint counts `evaluations` (-1: at once), after `delay` s
+struct KillPlan {
+  int evaluations = -1;
+  double delay = 0;
+};
+
+std::int64_t checkpointed(const fs::path& dir) {
+  try {
+    return read_checkpoint((dir / "checkpoint.json").string()).evaluations;
+  } catch (const InputError&) {
+    return -1;  // not written yet
+  }
+}
+
+// waits for the process, killing it as planned; gives its exit status, or -signal
+int finish(pid_t pid, const fs::path& dir, std::optional<KillPlan> plan) {
+  int status = 0;
+  while (plan) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    if (checkpointed(dir) >= plan->evaluations) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(plan->delay));
+      kill(pid, SIGKILL);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+constexpr int kBudget = 100;
+
+std::vector<std::string> run_args(const std::string& dir) {
+  return {"synth", kPm, "--seed", "5", "--budget", std::to_string(kBudget), "--threads", "2", "--out", dir, "--quiet"};
+}
+
+// every file a killed run left is whole: the .l files parse, the checkpoint parses and
+// evaluations.csv holds at least the rows it counts, each with every column
+void expect_whole_files(const fs::path& dir) {
+  if (!fs::exists(dir / "checkpoint.json")) return;  // killed before the first batch
+  const Checkpoint c = read_checkpoint((dir / "checkpoint.json").string());
+  for (const char* f : {"pop.l", "optimal.l", "init.l"}) {
+    if (fs::exists(dir / f)) {
+      EXPECT_NO_THROW(read_population((dir / f).string())) << f;
+    }
+  }
+  const std::string csv = read_text_file((dir / "evaluations.csv").string());
+  const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
+  size_t begin = 0;
+  std::int64_t rows = -1;  // the header is not a row
+  long header_columns = -1;
+  while (true) {
+    const size_t nl = csv.find('\n', begin);
+    if (nl == std::string::npos) break;
+    const std::string line = csv.substr(begin, nl - begin);
+    if (header_columns < 0) header_columns = columns(line);
+    // a reason may hold no comma (they become ';'), so every row has the header's columns
+    EXPECT_EQ(columns(line), header_columns) << line;
+    ++rows;
+    begin = nl + 1;
+  }
+  EXPECT_GE(rows, c.evaluations);
+}
+
+TEST(KillAndResume, ResumedRunsEndWithTheUninterruptedRunsFiles) {
+  const fs::path base = fs::temp_directory_path() / ("d2k_kill_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const fs::path whole = base / "whole";
+  ASSERT_EQ(finish(start(run_args(whole.string())), whole, std::nullopt), 0);
+
+  // kill moments spread over the run: creating the initial population, evaluating it, the
+  // steady loop; each a random time into a batch
+  std::mt19937 gen(20261214);
+  std::uniform_int_distribution<int> evaluations(-1, kBudget - 20);
+  std::uniform_real_distribution<double> delay(0, 0.4);
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const fs::path dir = base / ("trial" + std::to_string(trial));
+    int kills = 0;
+    int rc = finish(start(run_args(dir.string())), dir, KillPlan{evaluations(gen), delay(gen)});
+    // a run killed before its first checkpoint starts again; a resume may itself be killed
+    while (rc != 0) {
+      ASSERT_EQ(rc, -SIGKILL);
+      ++kills;
+      std::printf("trial %d: killed with %lld evaluations checkpointed\n", trial, static_cast<long long>(checkpointed(dir)));
+      expect_whole_files(dir);
+      const bool started = fs::exists(dir / "checkpoint.json");
+      const std::vector<std::string> again =
+          started ? std::vector<std::string>{"synth", "--resume", "--out", dir.string(), "--threads", "2", "--quiet"}
+                  : run_args(dir.string());
+      std::optional<KillPlan> plan;
+      if (kills < 2 && trial % 2 == 1) plan = KillPlan{static_cast<int>(checkpointed(dir)) + 16, delay(gen)};
+      rc = finish(start(again), dir, plan);
+    }
+    EXPECT_GE(kills, 1) << "the run ended before the kill: the trial tested nothing";
+    for (const char* f : kFiles) EXPECT_EQ(read_text_file((dir / f).string()), read_text_file((whole / f).string())) << f;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  fs::remove_all(base);
+}
+
+TEST(KillAndResume, ResumeWithoutCheckpointOrWithAChangedPmFileIsAnError) {
+  const fs::path dir = fs::temp_directory_path() / ("d2k_resume_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd = std::string(D2K_BINARY) + " synth --resume --out " + dir.string() + " 2>&1";
+  auto run = [&](int* rc) {
+    std::string out;
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[512];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    *rc = WEXITSTATUS(pclose(p));
+    return out;
+  };
+  int rc = 0;
+  std::string out = run(&rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find((dir / "checkpoint.json").string() + ": expected the checkpoint of a d2k synth run, found no file"),
+            std::string::npos)
+      << out;
+
+  // a finished run whose pm file then changed
+  Checkpoint c;
+  c.pm_file = kPm;
+  c.pm_hash = text_hash("something else");
+  c.phase = RunPhase::Finished;
+  write_file_atomically((dir / "checkpoint.json").string(), checkpoint_text(c));
+  write_file_atomically((dir / "evaluations.csv").string(), "index\n");
+  out = run(&rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find((dir / "checkpoint.json").string() + ": expected the pm p-file " + c.pm_file +
+                     " unchanged since the run began"),
+            std::string::npos)
+      << out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace d2k

@@ -161,3 +161,32 @@ TEST(RequirementTracker, WeightedSumOnlyCountsToMaxIndividuals) {
 
 }  // namespace
 }  // namespace d2k
+
+namespace d2k {
+namespace {
+
+// a tracker rebuilt from state() at any evaluation goes on exactly as the original
+TEST(RequirementTracker, ContinuesFromItsStateAsIfNeverStopped) {
+  auto design = [](int i) -> std::vector<double> { return {i >= 3 ? 1.0 : 0.5, i >= 12 ? 8.0 : 20.0, i >= 18 ? 1.0 : 0.0}; };
+  RequirementTracker whole(three_groups());
+  std::vector<TrackerEvent> expected;
+  for (int i = 0; !whole.stopped(); ++i) expected.push_back(whole.observe(i, design(i)));
+  for (int cut : {0, 4, 9, 13, 20}) {
+    SCOPED_TRACE(cut);
+    RequirementTracker first(three_groups());
+    for (int i = 0; i < cut; ++i) first.observe(i, design(i));
+    RequirementTracker second(three_groups(), first.state());
+    EXPECT_EQ(second.group(), first.group());
+    for (int i = cut; i < static_cast<int>(expected.size()); ++i) {
+      const TrackerEvent e = second.observe(i, design(i));
+      EXPECT_EQ(e.group, expected[i].group) << i;
+      EXPECT_EQ(e.advanced, expected[i].advanced) << i;
+      EXPECT_EQ(e.stop, expected[i].stop) << i;
+    }
+    EXPECT_TRUE(second.stopped());
+    EXPECT_EQ(second.first_feasible(), whole.first_feasible());
+  }
+}
+
+}  // namespace
+}  // namespace d2k

@@ -577,7 +577,9 @@ class Synthesizer {
   std::vector<MetricId> metric_ids_;
   int threads_ = 1;
   std::vector<Workspace> workspaces_;
-  ModelCache cache_{512};
+  // few designs share an MJCF text (about 2 % of compiles hit), and a compiled model with its
+  // meshes is about half a megabyte: a small cache keeps the run's memory flat
+  ModelCache cache_{64};
   RequirementTracker* tracker_ = nullptr;
   std::optional<Checkpoint> resume_;
   RunPhase phase_ = RunPhase::Initial;

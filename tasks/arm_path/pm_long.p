@@ -1,0 +1,60 @@
+// arm_path synthesis at the tutorial's scale: popSize 100, initPopSize 1000, maxIndividuals
+// 60,000 (tools/bench_long_run.sh times it and samples its memory). Otherwise as pm.p: evolve a
+// fixed-base arm that traces the path of eval.p, then make it able to do so with its own
+// motors, then light. Requirement Prioritization: the groups are
+// completion (priority 0), actuator saturation (1), mass (2).
+int readPopulation = 0;
+int numTaskParams = 0;
+char evalType[] = "pathEvaluator";
+char evalParamFile[] = "eval.p";
+char componentDBFilename[] = "../../components/d2k.db";
+char moduleDBFilename[] = "moduleDB.l";
+char kernelFilename[] = "kernel.l";
+
+int popSize = 100;
+int initPopSize = 1000;
+int maxIndividuals = 60000;   // the tutorial's default
+int stageLimit = 60000;
+int minLimit = 2000;
+int stopAtMax = 1;        // the whole 60,000, whatever the requirement groups do
+
+int numFilters = 2;
+int numMetrics = 3;
+enum selectionMode = req;
+
+#filter0
+char class[] = "dofFilter";
+int min = 3;
+int max = 7;
+
+#filter1
+char class[] = "endPointFilter";
+int min = 1;
+int max = 1;
+
+#metric0
+char name[] = "pathCompletionMetric";
+double min = 0;
+double max = 1;
+double afdi = 0.05;
+int priority = 0;
+char op[] = ">=";
+double thresh = 1;
+
+#metric1
+char name[] = "actuatorSaturationMetric";
+enum mode = MAX;
+double min = 0;
+double max = 10;
+double afdi = -0.2;
+int priority = 1;
+char op[] = "<=";
+double thresh = 1;
+
+#metric2
+char name[] = "massMetric";
+double min = 0;
+double max = 100;
+double afdi = -2;
+int priority = 2;
+char op[] = "NOP";

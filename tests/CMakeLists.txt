@@ -8,6 +8,8 @@ foreach(area io model mjcf sim synth cli report)
   if(D2K_${area}_TESTS)
     add_executable(test_${area} ${D2K_${area}_TESTS})
     target_link_libraries(test_${area} PRIVATE d2k_lib GTest::gtest GTest::gtest_main)
+    # tests/support/test_support.h: helpers shared by every area
+    target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${area} PRIVATE
       D2K_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       D2K_BINARY="$<TARGET_FILE:d2k>")

@@ -1,59 +1,46 @@
 // The d2k command as users run it: exit statuses, messages and outputs.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "d2k/io/input_error.h"
+#include "support/test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result d2k(const std::string& args) {
-  const std::string command = std::string(D2K_BINARY) + " " + args + " 2>&1";
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using d2k::test::CommandResult;
+using d2k::test::d2k_command;
 
 const std::string src = D2K_SOURCE_DIR;
 
+// a name in this process's scratch folder, which goes when the tests end
 fs::path scratch(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("d2k_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const d2k::test::ScratchDir dir("cli");
   return dir / name;
 }
 
 TEST(Cli, HelpAndVersion) {
-  Result r = d2k("--help");
+  CommandResult r = d2k_command("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* cmd : {"check", "show", "export", "render", "modules"}) EXPECT_NE(r.out.find(cmd), std::string::npos);
-  r = d2k("--version");
+  r = d2k_command("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("MuJoCo 2.2.2"), std::string::npos);
-  r = d2k("export --help");
+  r = d2k_command("export --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("usage: d2k export"), std::string::npos);
-  EXPECT_EQ(d2k("frobnicate").status, 2);
-  EXPECT_EQ(d2k("").status, 2);
+  EXPECT_EQ(d2k_command("frobnicate").status, 2);
+  EXPECT_EQ(d2k_command("").status, 2);
 }
 
 TEST(Cli, CheckSaysWhatEachFileHolds) {
-  Result r = d2k("check " + src + "/tests/data/pfile/disp.p " + src + "/components/d2k.db " + src +
-                 "/tests/data/config/palletFork.l " + src + "/tasks/arm_path/robot.l");
+  CommandResult r = d2k_command("check " + src + "/tests/data/pfile/disp.p " + src + "/components/d2k.db " + src +
+                                "/tests/data/config/palletFork.l " + src + "/tasks/arm_path/robot.l");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("disp.p: p-file with 2 contexts: (global) #synIvDisplay"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("d2k.db: componentDB with 11 rotaryActuators"), std::string::npos) << r.out;
@@ -65,27 +52,27 @@ TEST(Cli, CheckSaysWhatEachFileHolds) {
 TEST(Cli, BadInputExitsWithStatusTwoAndTheLocation) {
   const fs::path bad = scratch("bad.l");
   std::ofstream(bad) << "((palletFork nil nil)\n";
-  Result r = d2k("check " + bad.string());
+  CommandResult r = d2k_command("check " + bad.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, bad.string() + ":1:1: expected `)` to close this list, found end of file\n");
   const fs::path typo = scratch("typo.l");
   std::ofstream(typo) << "((fixedBsae nil nil))\n";
-  r = d2k("check " + typo.string());
+  r = d2k_command("check " + typo.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out.rfind(typo.string() + ":1:2: expected a module type (fixedBase", 0), 0u) << r.out;
-  r = d2k("check " + src + "/no/such/file.p");
+  r = d2k_command("check " + src + "/no/such/file.p");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("cannot open file"), std::string::npos);
-  r = d2k("show");
+  r = d2k_command("show");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("usage: d2k show"), std::string::npos);
-  r = d2k("show " + src + "/tasks/arm_path/robot.l --bogus");
+  r = d2k_command("show " + src + "/tasks/arm_path/robot.l --bogus");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("unknown option --bogus"), std::string::npos);
 }
 
 TEST(Cli, ShowJsonDescribesTheRobot) {
-  Result r = d2k("show " + src + "/tasks/arm_path/robot.l --json");
+  CommandResult r = d2k_command("show " + src + "/tasks/arm_path/robot.l --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["dof"], 6);
@@ -101,13 +88,13 @@ TEST(Cli, ShowJsonDescribesTheRobot) {
 
 TEST(Cli, ExportWritesMjcfAndRenderWritesAPicture) {
   const fs::path xml = scratch("arm.xml"), png = scratch("arm.png");
-  Result r = d2k("export " + src + "/tasks/arm_path/robot.l -o " + xml.string());
+  CommandResult r = d2k_command("export " + src + "/tasks/arm_path/robot.l -o " + xml.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("7 bodies, 6 joints, 6 actuators"), std::string::npos) << r.out;
   const std::string text = d2k::read_text_file(xml.string());
   EXPECT_NE(text.find("<mujoco model="), std::string::npos);
   EXPECT_NE(text.find("tcp0_m9_simpleTool"), std::string::npos);
-  r = d2k("render " + src + "/tasks/arm_path/robot.l -o " + png.string() + " --width 320 --height 240");
+  r = d2k_command("render " + src + "/tasks/arm_path/robot.l -o " + png.string() + " --width 320 --height 240");
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string bytes = d2k::read_text_file(png.string());
   ASSERT_GT(bytes.size(), 1000u);
@@ -116,7 +103,8 @@ TEST(Cli, ExportWritesMjcfAndRenderWritesAPicture) {
 
 TEST(Cli, ExportWithATaskHoldsItsScene) {
   const fs::path xml = scratch("arm_task.xml");
-  Result r = d2k("export " + src + "/tasks/arm_path/robot.l --task " + src + "/tasks/arm_path/eval.p -o " + xml.string());
+  CommandResult r = d2k_command("export " + src + "/tasks/arm_path/robot.l --task " + src +
+                                "/tasks/arm_path/eval.p -o " + xml.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string text = d2k::read_text_file(xml.string());
   // one site per via point of the task's path (5) besides the tool's
@@ -127,7 +115,8 @@ TEST(Cli, ExportWithATaskHoldsItsScene) {
 
 TEST(Cli, EvalPrintsEveryMetricAndChecksTrajectories) {
   const fs::path csv = scratch("arm_path.csv");
-  Result r = d2k("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --json --record " + csv.string());
+  CommandResult r = d2k_command("eval " + src + "/tasks/arm_path/eval.p " + src +
+                                "/tasks/arm_path/robot.l --json --record " + csv.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "ok");
@@ -135,13 +124,14 @@ TEST(Cli, EvalPrintsEveryMetricAndChecksTrajectories) {
   EXPECT_EQ(j["metrics"]["pathCompletionMetric"]["value"], 1.0);
   EXPECT_EQ(j["metrics"]["dofMetric"]["value"], 6.0);
   EXPECT_EQ(j["metrics"].size(), 13u);
-  r = d2k("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --compare " + csv.string());
+  r = d2k_command("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --compare " +
+                  csv.string());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("trajectory matches"), std::string::npos);
 }
 
 TEST(Cli, ModuleReferenceIsUpToDate) {
-  Result r = d2k("modules --markdown");
+  CommandResult r = d2k_command("modules --markdown");
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(r.out, d2k::read_text_file(src + "/docs/modules.md"))
       << "regenerate with: build/d2k modules --markdown > docs/modules.md";

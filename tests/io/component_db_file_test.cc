@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "support/test_support.h"
+
 namespace d2k {
 namespace {
 
@@ -13,12 +15,7 @@ const std::string kData = std::string(D2K_SOURCE_DIR) + "/tests/data/componentdb
 constexpr double kRpm = 2.0 * 3.14159265358979323846 / 60.0;  // rad/s per rpm
 
 std::string error_of(const std::string& text, const std::string& file) {
-  try {
-    parse_component_db(text, file);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] { parse_component_db(text, file); });
 }
 
 TEST(ComponentDBFile, ReadsTutorialFigures) {

@@ -8,6 +8,8 @@
 #include <limits>
 #include <random>
 
+#include "support/test_support.h"
+
 namespace d2k {
 namespace {
 
@@ -15,16 +17,7 @@ std::string data(const std::string& name) {
   return std::string(D2K_SOURCE_DIR) + "/tests/data/config/" + name;
 }
 
-// what() of the InputError that f throws, or "no error"
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 std::string config_error(const std::string& text) {
   return error_of([&] { parse_configuration(text, "t.l"); });

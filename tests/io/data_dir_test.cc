@@ -8,19 +8,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("d2k_data_dir_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "bin");
-  return dir;
-}
-
 TEST(DataDir, InstalledLayoutIsShareD2kBesideBin) {
-  const fs::path prefix = scratch();
+  const d2k::test::ScratchDir tmp("data_dir");
+  const fs::path prefix = tmp.path();
+  fs::create_directories(prefix / "bin");
   const std::string exe = (prefix / "bin" / "d2k").string();
   // no data installed yet
   EXPECT_EQ(d2k::installed_data_dir(exe), "");
@@ -29,7 +26,6 @@ TEST(DataDir, InstalledLayoutIsShareD2kBesideBin) {
   std::ofstream(prefix / "share" / "d2k" / "mjcf_templates" / "robot.xml") << "<mujoco/>\n";
   EXPECT_EQ(d2k::installed_data_dir(exe), (prefix / "share" / "d2k").string());
   EXPECT_EQ(d2k::installed_data_dir(""), "");
-  fs::remove_all(prefix);
 }
 
 TEST(DataDir, EnvironmentThenSourceTree) {

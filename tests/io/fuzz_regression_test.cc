@@ -20,6 +20,7 @@
 #include "d2k/model/instantiate.h"
 #include "d2k/sim/task.h"
 #include "d2k/synth/module_db.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -38,14 +39,10 @@ class InFolder {
   std::filesystem::path old_;
 };
 
+// the .expect files write a run that throws nothing as "ok"
 template <class F>
 std::string outcome(F&& f) {
-  try {
-    f();
-    return "ok";
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  return test::error_of(f, "ok");
 }
 
 // what fuzz_<target> does with text, one outcome per run; name is the file named in messages

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "error_corpus.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -12,12 +13,7 @@ namespace {
 const std::string kData = std::string(D2K_SOURCE_DIR) + "/tests/data/path/";
 
 std::string error_of(const std::string& text, bool use_same_tol) {
-  try {
-    parse_path_file(text, "p.txt", use_same_tol);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] { parse_path_file(text, "p.txt", use_same_tol); });
 }
 
 // the tutorial's example as printed holds 15 numbers: its second point lacks one (the x = 0

@@ -5,23 +5,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <random>
+
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
 std::string data(const std::string& name) { return std::string(D2K_SOURCE_DIR) + "/tests/data/pfile/" + name; }
 
-// what() of the InputError f throws, or "no error"
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 using Strings = std::vector<std::string>;
 

@@ -3,8 +3,6 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,22 +13,12 @@
 #include "d2k/mjcf/compiled_model.h"
 #include "d2k/mjcf/writer.h"
 #include "d2k/model/instantiate.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
 namespace fs = std::filesystem;
-
-// runs a shell command, returning its exit status and standard output
-std::pair<int, std::string> run(const std::string& command) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return {-1, ""};
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 // every tutorial configuration and every bundled robot, kernel and design
 std::vector<std::string> exported_configurations() {
@@ -50,8 +38,8 @@ std::vector<std::string> exported_configurations() {
 
 TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
   const ComponentDB db = read_component_db(D2K_SOURCE_DIR "/components/d2k.db");
-  const fs::path dir = fs::temp_directory_path() / ("d2k_portability_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::ScratchDir tmp("portability");
+  const fs::path& dir = tmp.path();
   const std::string node_tool = D2K_SOURCE_DIR "/tools/js/load_mjcf.mjs";
   ASSERT_TRUE(fs::exists(D2K_SOURCE_DIR "/tools/js/node_modules/mujoco-js"))
       << "run tools/setup.sh: it installs npm mujoco-js for this test";
@@ -68,9 +56,10 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
         (dir / (source.parent_path().filename().string() + "_" + source.stem().string() + ".xml")).string();
     std::ofstream(path) << xml;
     // MuJoCo 2.2.2's own tools
-    auto [compile_rc, compile_out] = run("cd " + dir.string() + " && mujoco-compile " + path + " " + path + ".mjb 2>&1");
+    auto [compile_rc, compile_out] =
+        test::run_command("cd " + dir.string() + " && mujoco-compile " + path + " " + path + ".mjb");
     EXPECT_EQ(compile_rc, 0) << compile_out;
-    auto [test_rc, test_out] = run("cd " + dir.string() + " && mujoco-testxml " + path + " 2>&1");
+    auto [test_rc, test_out] = test::run_command("cd " + dir.string() + " && mujoco-testxml " + path);
     EXPECT_EQ(test_rc, 0) << test_out;
     // testxml reloads MuJoCo's own re-save of the model: the largest field difference is small
     const auto at = test_out.find("Max difference : ");
@@ -81,7 +70,7 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
   }
   std::string command = "node " + node_tool;
   for (const auto& f : xml_files) command += " " + f;
-  auto [rc, out] = run(command + " 2>&1");
+  auto [rc, out] = test::run_command(command);
   EXPECT_EQ(rc, 0) << out;
   std::istringstream lines(out);
   std::string line;
@@ -102,7 +91,6 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
     ++k;
   }
   EXPECT_EQ(k, models.size());
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -5,12 +5,14 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "d2k/io/input_error.h"
 #include "d2k/mjcf/compiled_model.h"
 #include "d2k/mjcf/mujoco_guard.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -34,18 +36,6 @@ std::string template_with_arm() {
   doc.replace(doc.find("<contact/>"), 10, "<contact>" + inner(arm, "contact") + "</contact>");
   doc.replace(doc.find("<actuator/>"), 11, "<actuator>" + inner(arm, "actuator") + "</actuator>");
   return doc;
-}
-
-// output of a shell command, stdin closed
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* p = ::popen((command + " </dev/null 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[512];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  ::pclose(p);
-  return out;
 }
 
 TEST(RobotTemplate, PathFollowsTheEnvironment) {
@@ -123,11 +113,13 @@ TEST(RobotTemplate, HoldsARobotAndSimulatesIt) {
 // MuJoCo 2.2.2's own sample tools accept the template (mujoco-compile exits 0 even on errors,
 // so the output decides)
 TEST(RobotTemplate, LoadsInMujocoSampleTools) {
-  if (run("command -v mujoco-compile").empty() || run("command -v mujoco-testxml").empty()) {
+  if (test::run_command("command -v mujoco-compile").out.empty() ||
+      test::run_command("command -v mujoco-testxml").out.empty()) {
     GTEST_SKIP() << "libmujoco-samples is not installed";
   }
-  std::string dir = testing::TempDir() + "d2k_template_" + std::to_string(::getpid());
-  ASSERT_EQ(run("mkdir -p " + dir), "");
+  const test::ScratchDir tmp("template");
+  const std::string dir = tmp.path().string();
+  ASSERT_TRUE(std::filesystem::is_directory(dir));
   std::string xml = dir + "/robot.xml";
   {
     std::ofstream out(xml);
@@ -136,15 +128,14 @@ TEST(RobotTemplate, LoadsInMujocoSampleTools) {
   for (const std::string& file : {robot_template_path(), xml}) {
     std::string mjb = dir + "/out.mjb";
     std::remove(mjb.c_str());
-    EXPECT_EQ(run("mujoco-compile " + file + " " + mjb), "Done\n") << file;
+    EXPECT_EQ(test::run_command("mujoco-compile " + file + " " + mjb).out, "Done\n") << file;
     std::ifstream in(mjb, std::ios::binary | std::ios::ate);
     EXPECT_GT(static_cast<long>(in.tellg()), 0) << file;
 
-    std::string tested = run("cd " + dir + " && mujoco-testxml " + file);
+    std::string tested = test::run_command("cd " + dir + " && mujoco-testxml " + file).out;
     EXPECT_NE(tested.find("Comparison of original and saved model"), std::string::npos) << tested;
     EXPECT_EQ(tested.find("rror"), std::string::npos) << tested;
   }
-  run("rm -rf " + dir);
 }
 
 }  // namespace

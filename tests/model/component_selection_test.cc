@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "d2k/io/component_db_file.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -31,12 +32,7 @@ std::string pick(const ComponentDB& db, const std::string& context,
 }
 
 std::string error_of(const ComponentDB& db, const std::string& context, const std::vector<Parameter>& p) {
-  try {
-    select_components(db, context, p, kModule);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] { select_components(db, context, p, kModule); });
 }
 
 ComponentDB tutorial() {

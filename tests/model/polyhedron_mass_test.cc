@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include "d2k/model/polyhedron_mesh.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -41,14 +42,7 @@ void expect_matrix_near(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, doub
   EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tol) << "got\n" << a << "\nexpected\n" << b;
 }
 
-std::string error_of(const Polyhedron& p) {
-  try {
-    mass_properties(p);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const Polyhedron& p) { return test::error_of([&] { mass_properties(p); }); }
 
 TEST(PolyhedronMass, UnitCube) {
   const SolidMass mp = mass_properties(box({0, 0, 0}, {1, 1, 1}, 1));

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "d2k/io/input_error.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -48,14 +49,7 @@ TEST(RunLog, LogWithoutModulesColumn) {
   EXPECT_EQ(log.rows[0].metrics, std::vector<double>{2.5});
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_run_log(text, "e.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return test::error_of([&] { parse_run_log(text, "e.csv"); }); }
 
 TEST(RunLog, MalformedLogsSayWhereAndWhat) {
   EXPECT_EQ(error_of(""), "e.csv:1:1: expected the header line `index,birth,group,status,feasible,...`, found end of file");

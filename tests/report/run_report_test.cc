@@ -7,14 +7,13 @@
 #include <png.h>
 #include <tinyxml2.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <functional>
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
 #include "d2k/synth/synthesizer.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -22,50 +21,33 @@ namespace {
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result d2k(const std::string& args) {
-  const std::string command = std::string(D2K_BINARY) + " " + args + " 2>&1";
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("d2k_report_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using test::CommandResult;
+using test::d2k_command;
 
 // the run every test reads: made once
 class Report : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    run_ = new fs::path(scratch("run"));
+    dir_ = new test::ScratchDir("report_test");
     SynthOptions o;
     o.seed = 7;
     o.threads = 2;
-    o.out_dir = run_->string();
+    o.out_dir = scratch("run").string();
     o.progress = false;
     synthesize(D2K_SOURCE_DIR "/tests/data/synth_run/pm.p", o);
   }
   static void TearDownTestSuite() {
-    fs::remove_all(run_->parent_path());
-    delete run_;
+    delete dir_;
+    dir_ = nullptr;
   }
-  static const fs::path& run() { return *run_; }
+  static fs::path run() { return *dir_ / "run"; }
+  // an empty folder beside the run
+  static fs::path scratch(const std::string& name) { return dir_->folder(name); }
 
  private:
-  static fs::path* run_;
+  static test::ScratchDir* dir_;
 };
-fs::path* Report::run_ = nullptr;
+test::ScratchDir* Report::dir_ = nullptr;
 
 // every element below e, depth first
 void walk(const XMLElement* e, const std::function<void(const XMLElement*)>& f) {
@@ -116,7 +98,7 @@ std::pair<int, int> png_size(const std::string& bytes) {
 
 TEST_F(Report, PageHasEveryPlotLabelledRendersThatDecodeAndLinksThatResolve) {
   const fs::path html_file = run() / "report.html";
-  const Result r = d2k("report " + run().string() + " -o " + html_file.string());
+  const CommandResult r = d2k_command("report " + run().string() + " -o " + html_file.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string html = read_text_file(html_file.string());
   tinyxml2::XMLDocument doc;
@@ -172,7 +154,8 @@ TEST_F(Report, PageHasEveryPlotLabelledRendersThatDecodeAndLinksThatResolve) {
 
 TEST_F(Report, LinksAreRelativeToTheFolderOfThePage) {
   const fs::path elsewhere = scratch("elsewhere") / "sub" / "r.html";
-  const Result r = d2k("report " + run().string() + " -o " + elsewhere.string() + " --no-render --pairs 1");
+  const CommandResult r =
+      d2k_command("report " + run().string() + " -o " + elsewhere.string() + " --no-render --pairs 1");
   ASSERT_EQ(r.status, 0) << r.out;
   tinyxml2::XMLDocument doc;
   parse(read_text_file(elsewhere.string()), doc);
@@ -194,7 +177,7 @@ TEST_F(Report, LinksAreRelativeToTheFolderOfThePage) {
 TEST_F(Report, RunFolderWithoutItsPmFileOrWithOtherMetrics) {
   const fs::path bare = scratch("bare");
   for (const char* f : {"evaluations.csv", "optimal.l"}) fs::copy_file(run() / f, bare / f);
-  Result r = d2k("report " + bare.string());
+  CommandResult r = d2k_command("report " + bare.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, bare.string() + ": expected the run's pm p-file pm.p in the run folder (d2k synth writes it; or name "
                                    "it with --pm), found none\n");
@@ -203,11 +186,11 @@ TEST_F(Report, RunFolderWithoutItsPmFileOrWithOtherMetrics) {
   std::string pm = read_text_file((run() / "pm.p").string());
   pm.replace(pm.find("int numMetrics = 3;"), 19, "int numMetrics = 2;");
   write_file_atomically((bare / "pm.p").string(), pm);
-  r = d2k("report " + bare.string());
+  r = d2k_command("report " + bare.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, (bare / "evaluations.csv").string() + ":1: expected 2 metric columns as in the pm p-file, found 3\n");
 
-  r = d2k("report " + (bare / "nothing").string());
+  r = d2k_command("report " + (bare / "nothing").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("d2k report: expected a run folder, found no folder"), std::string::npos) << r.out;
 }
@@ -219,7 +202,8 @@ TEST_F(Report, ViewOfAnOptimalDesignLoadsTheExportedMjcf) {
     if (f.path().extension() == ".l") design = f.path();
   ASSERT_FALSE(design.empty());
   const fs::path view = scratch("view");
-  const Result r = d2k("view " + design.string() + " --task " D2K_SOURCE_DIR "/tests/data/synth_run/eval.p -o " + view.string());
+  const CommandResult r = d2k_command("view " + design.string() +
+                                      " --task " D2K_SOURCE_DIR "/tests/data/synth_run/eval.p -o " + view.string());
   ASSERT_EQ(r.status, 0) << r.out;
   fs::path xml = design;
   xml.replace_extension(".xml");

@@ -4,13 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "d2k/io/input_error.h"
 #include "d2k/mjcf/compiled_model.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -18,27 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 const std::string src = D2K_SOURCE_DIR;
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result d2k(const std::string& args) {
-  const std::string command = std::string(D2K_BINARY) + " " + args + " 2>&1";
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("d2k_view_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
+using test::CommandResult;
+using test::d2k_command;
 
 const char* kModel = R"(<mujoco model="two">
   <worldbody>
@@ -57,7 +37,8 @@ const char* kModel = R"(<mujoco model="two">
 </mujoco>)";
 
 TEST(ViewerFolder, WritesThePageModelTrajectoryAndPackages) {
-  const fs::path dir = scratch("two");
+  const test::ScratchDir tmp("view_test");
+  const fs::path dir = tmp / "two";
   Trace t;
   t.columns = {"time", "q:j1", "q:j2", "q:f:0", "q:f:6", "tcp0.x"};
   t.rows = {{0, 0, 0, 1, 1, 0.3}, {0.01, 0.1, 0.02, 1, 1, 0.31}};
@@ -79,12 +60,12 @@ TEST(ViewerFolder, WritesThePageModelTrajectoryAndPackages) {
   // without a trajectory the page shows the initial pose, and an old trajectory goes
   write_viewer(dir.string(), {"two.l", kModel, nullptr, ""}, src + "/tools/js");
   EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
-  fs::remove_all(dir.parent_path());
 }
 
 std::string error_of(const Trace& t, const std::string& js = src + "/tools/js", const std::string& model = kModel) {
+  const test::ScratchDir tmp("view_test");
   try {
-    write_viewer(scratch("bad").string(), {"x", model, &t, "t.csv"}, js);
+    write_viewer((tmp / "bad").string(), {"x", model, &t, "t.csv"}, js);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -106,12 +87,13 @@ TEST(ViewerFolder, RefusesTrajectoriesThatDoNotFitTheModel) {
   EXPECT_EQ(error_of(t, "/nonexistent"),
             "missing /nonexistent/viewer/index.html (the viewer's page and node packages; run `npm ci` in tools/js)");
   EXPECT_EQ(error_of(t, src + "/tools/js", "<mujoco><worldbody><geom/></worldbody>").rfind("MuJoCo rejected the model: ", 0), 0u);
-  fs::remove_all(scratch("bad").parent_path());
 }
 
 TEST(ViewerFolder, CommandShowsTheDesignInItsTaskWithItsSimulatedOrRecordedTrajectory) {
-  const fs::path dir = scratch("arm"), rec = scratch("arm.csv");
-  Result r = d2k("view " + src + "/tasks/arm_path/robot.l --task " + src + "/tasks/arm_path/eval.p -o " + dir.string());
+  const test::ScratchDir tmp("view_test");
+  const fs::path dir = tmp / "arm", rec = tmp / "arm.csv";
+  CommandResult r = d2k_command("view " + src + "/tasks/arm_path/robot.l --task " + src + "/tasks/arm_path/eval.p -o " +
+                                dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("python3 -m http.server -d " + dir.string()), std::string::npos) << r.out;
   const std::string xml = read_text_file((dir / "model.xml").string());
@@ -121,19 +103,18 @@ TEST(ViewerFolder, CommandShowsTheDesignInItsTaskWithItsSimulatedOrRecordedTraje
   EXPECT_GT(simulated.rows.size(), 100u);
 
   // the same trajectory recorded by d2k eval, on the robot without its task
-  r = d2k("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --record " + rec.string());
+  r = d2k_command("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --record " + rec.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  r = d2k("view " + src + "/tasks/arm_path/robot.l --record " + rec.string() + " -o " + dir.string());
+  r = d2k_command("view " + src + "/tasks/arm_path/robot.l --record " + rec.string() + " -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(read_text_file((dir / "model.xml").string()).find("via_route_0"), std::string::npos);
   EXPECT_EQ(parse_csv(read_text_file((dir / "trajectory.csv").string()), "t").rows, simulated.rows);
 
   write_file_atomically(rec.string(), "time,q:m1_inlineRevolute_q,q:elbow\n0,0,0\n");
-  r = d2k("view " + src + "/tasks/arm_path/robot.l --record " + rec.string() + " -o " + dir.string());
+  r = d2k_command("view " + src + "/tasks/arm_path/robot.l --record " + rec.string() + " -o " + dir.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, rec.string() + ":1:28: expected q: columns naming joints of the model, found `q:elbow`\n");
-  EXPECT_EQ(d2k("view " + src + "/tasks/arm_path/robot.l").status, 2);
-  fs::remove_all(dir.parent_path());
+  EXPECT_EQ(d2k_command("view " + src + "/tasks/arm_path/robot.l").status, 2);
 }
 
 }  // namespace

@@ -4,15 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
+#include "support/test_support.h"
 
 namespace d2k::test {
 
@@ -82,23 +80,5 @@ inline ViaPoint via(bool stop, const Eigen::Vector3d& p, const Eigen::Quaternion
 }
 
 inline double metric(const Evaluation& e, MetricId id, MetricMode mode = MetricMode::None) { return e.value(id, mode); }
-
-// the d2k command with its exit status and stdout + stderr
-struct CommandResult {
-  int status = -1;
-  std::string out;
-};
-
-inline CommandResult d2k_command(const std::string& args) {
-  const std::string command = std::string(D2K_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 }  // namespace d2k::test

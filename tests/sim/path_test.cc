@@ -314,10 +314,14 @@ TEST(PathFollower, StraightSegmentTakesTheTrapezoidTime) {
   EXPECT_NEAR(steps[1250].cmd.linear.x(), spec.vel, 1e-12);
 }
 
+// five points: a pass-through in line, a stop corner, a pass-through corner, the end
+PathSpec corner_path() {
+  return spec_of({via(true, {0, 0, 0}), via(false, {0.6, 0, 0}), via(true, {1.2, 0, 0}), via(false, {1.2, 0.8, 0}),
+                  via(true, {0.4, 0.8, 0.3})});
+}
+
 TEST(PathFollower, StopsAtStopPointsAndPassesThroughTheOthers) {
-  // five points: a pass-through in line, a stop corner, a pass-through corner, the end
-  const PathSpec spec = spec_of({via(true, {0, 0, 0}), via(false, {0.6, 0, 0}), via(true, {1.2, 0, 0}),
-                                 via(false, {1.2, 0.8, 0}), via(true, {0.4, 0.8, 0.3})});
+  const PathSpec spec = corner_path();
   PathFollower f(spec);
   const double dt = 0.001;
   const auto steps = simulate(f, pose_at({0, 0, 0}), dt, 40000);
@@ -341,8 +345,7 @@ TEST(PathFollower, StopsAtStopPointsAndPassesThroughTheOthers) {
 TEST(PathFollower, CoarseStepsStillLandOnPassThroughPoints) {
   // at dt = 0.01 a step at vel is 5 mm, more than twice tol: the TCP slows before each
   // pass-through point so that one step lands within tol of it
-  const PathSpec spec = spec_of({via(true, {0, 0, 0}), via(false, {0.6, 0, 0}), via(true, {1.2, 0, 0}),
-                                 via(false, {1.2, 0.8, 0}), via(true, {0.4, 0.8, 0.3})});
+  const PathSpec spec = corner_path();
   PathFollower f(spec);
   const double dt = 0.01;
   const auto steps = simulate(f, pose_at({0, 0, 0}), dt, 4000);

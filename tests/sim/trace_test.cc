@@ -3,7 +3,6 @@
 #include "d2k/sim/trace.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -36,12 +35,6 @@ std::string g6(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("d2k_trace_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
 }
 
 TEST(TraceCompare, GoldenMatchesItself) {
@@ -168,7 +161,8 @@ TEST(TraceCompare, EvalCompareExitsOneNamingTheDeviation) {
   Trace moved = g;
   const int y = column(g, "tcp0.y");
   moved.rows[250][y] += 0.01;
-  const fs::path file = scratch("moved.csv");
+  const test::ScratchDir tmp("trace");
+  const fs::path file = tmp / "moved.csv";
   write_file_atomically(file.string(), to_csv(moved));
   r = test::d2k_command("eval " + task + " " + robot + " --compare " + file.string());
   EXPECT_EQ(r.status, 1) << r.out;
@@ -179,7 +173,6 @@ TEST(TraceCompare, EvalCompareExitsOneNamingTheDeviation) {
   // a tolerance that covers the change passes
   r = test::d2k_command("eval " + task + " " + robot + " --compare " + file.string() + " --tol-pos 0.02");
   EXPECT_EQ(r.status, 0) << r.out;
-  fs::remove_all(file.parent_path());
 }
 
 }  // namespace

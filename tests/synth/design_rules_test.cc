@@ -4,17 +4,13 @@
 
 #include "d2k/io/configuration_file.h"
 #include "fixtures.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
 std::string design_error(const std::string& text) {
-  try {
-    check_design(parse_configuration(text, "c.l"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] { check_design(parse_configuration(text, "c.l")); });
 }
 
 TEST(DesignRules, KernelsAreValid) {

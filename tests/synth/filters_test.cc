@@ -5,6 +5,7 @@
 #include "d2k/io/configuration_file.h"
 #include "d2k/model/module_type.h"
 #include "fixtures.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -13,15 +14,7 @@ using testing::kernel;
 
 Configuration parse(const std::string& text) { return parse_configuration(text, "c.l"); }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 // two inline revolute joints in series on a fixed base, then a tool
 const char* const kSerialRolls =

@@ -7,21 +7,14 @@
 
 #include "d2k/model/module_type.h"
 #include "fixtures.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
 using testing::synth_data;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 TEST(ModuleDB, ReadsEveryEntryWithItsRangesContextAndLocation) {
   const ModuleDB db = read_module_db(synth_data("module_db.l"));

@@ -4,21 +4,15 @@
 
 #include <cmath>
 #include <filesystem>
-#include <functional>
+
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
 std::string data(const std::string& name) { return std::string(D2K_SOURCE_DIR) + "/tests/data/synth_pm/" + name; }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 // the required variables, for tests that add a few more to the global context
 const std::string kRequired =

@@ -252,6 +252,9 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   XMLElement* size = child(root, "size");
   size->SetAttribute("nconmax", nconmax);
   size->SetAttribute("njmax", 4 * nconmax + 2 * scalar_joints);
+  // the Newton solver and RK4 need a few vectors of njmax or nv entries: a hundredfold margin
+  // over the most measured (206 mjtNums for a 6-DOF arm carrying a payload)
+  if (opt.fitted_stack) size->SetAttribute("nstack", 20000 + 20 * (4 * nconmax + 2 * scalar_joints));
   if (!opt.sensors) root->DeleteChild(sensors);
 
   // MuJoCo rejects empty sections in some versions: drop those the robot left empty

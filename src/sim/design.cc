@@ -108,6 +108,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   d.mjcf = to_mjcf(mech, scene);
   scene.textures = false;
   scene.sensors = false;
+  scene.fitted_stack = true;
   const std::string lean = to_mjcf(mech, scene);
   std::shared_ptr<const CompileResult> result =
       cache ? cache->get_or_compile(lean) : std::make_shared<const CompileResult>(compile_mjcf(lean));

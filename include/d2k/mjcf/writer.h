@@ -57,6 +57,11 @@ struct MjcfOptions {
   // joint and actuator sensors: for other tools; the evaluator reads the state directly, and
   // sensors multiply MuJoCo 2.2.2's compile time, so its models leave them out
   bool sensors = true;
+  // <size nstack> fitted to the design instead of MuJoCo's default, which sizes the stack for a
+  // dual solver's njmax x njmax matrix (12 MB for an arm, where under 2 KB is used); a fresh
+  // buffer of that size per design costs page faults and memory. MuJoCo 3.x has no nstack,
+  // so only the evaluator's models (never exported ones) set it.
+  bool fitted_stack = false;
 };
 
 // the MJCF document for this mechanism: bodies with explicit inertials, joints with explicit

@@ -3,13 +3,13 @@
 # 60,000 evaluations). Prints the wall time, evaluations per second, and the resident memory
 # every SAMPLE seconds, so that growth per evaluation would show.
 #   tools/bench_long_run.sh [BUDGET] [THREADS] [SAMPLE]     (defaults: 60000, 2, 30)
-# needs build/d2k (bash tools/setup.sh)
+# needs build/d2k (bash tools/setup.sh); D2K_BIN and D2K_PM name another binary or pm file
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 budget=${1:-60000} threads=${2:-2} sample=${3:-30}
 out=$(mktemp -d /tmp/d2k_long_run.XXXXXX)
 start=$(date +%s.%N)
-"$root/build/d2k" synth "${D2K_PM:-$root/tasks/arm_path/pm_long.p}" --budget "$budget" --threads "$threads" --out "$out" --quiet \
+"${D2K_BIN:-$root/build/d2k}" synth "${D2K_PM:-$root/tasks/arm_path/pm_long.p}" --budget "$budget" --threads "$threads" --out "$out" --quiet \
   >"$out/summary.txt" &
 pid=$!
 echo "seconds  evaluations  VmRSS_MB  VmHWM_MB   (load: $(cut -d' ' -f1-3 /proc/loadavg))"

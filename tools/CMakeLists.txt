@@ -1,10 +1,18 @@
 find_package(benchmark QUIET)
 file(GLOB D2K_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
+# timings of an instrumented build mean nothing: there the benchmarks are built only on request
+set(D2K_BENCH_EXCLUDE)
+if(D2K_FUZZ OR D2K_SANITIZE)
+  set(D2K_BENCH_EXCLUDE EXCLUDE_FROM_ALL)
+endif()
 foreach(src ${D2K_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+  add_executable(${name} ${D2K_BENCH_EXCLUDE} ${src})
   target_link_libraries(${name} PRIVATE d2k_lib)
 endforeach()
+# bench_memory measures `d2k synth` in child processes
+target_compile_definitions(bench_memory PRIVATE D2K_BINARY="$<TARGET_FILE:d2k>")
+add_dependencies(bench_memory d2k)
 
 # libFuzzer targets for every reader (clang only; tools/fuzz/run.sh builds and runs them)
 option(D2K_FUZZ "Build the libFuzzer targets in tools/fuzz (needs CMAKE_CXX_COMPILER=clang++)" OFF)

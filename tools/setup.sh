@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libtinyxml2-dev         # linear algebra, XML writing
   nlohmann-json3-dev                    # JSON output (--json)
   libgtest-dev libbenchmark-dev         # tests and benchmarks
-  clang libclang-rt-14-dev              # fuzzing and sanitizer builds
+  clang libclang-rt-14-dev libomp-dev   # fuzzing and sanitizer builds (clang, its OpenMP)
   libegl-dev libpng-dev libgl1-mesa-dri # headless rendering through EGL (d2k render), PNG output
   chromium fonts-dejavu-core            # browser tests of d2k report and d2k view (tests/scripts/browser.sh)
 )

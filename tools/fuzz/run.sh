@@ -5,6 +5,9 @@
 # found a crash, a hang (> 5 s on one input) or memory exhaustion (> 2048 MB); exits 1 if any
 # target did. Findings are kept in build-fuzz/findings/<target>/, the growing corpus in
 # build-fuzz/corpus/<target>/ (reused by later runs), the logs in build-fuzz/logs/.
+# $D2K_FUZZ_CMAKE_ARGS: more cmake options for the build, after the script's own (so they win);
+# .ci/run passes -DD2K_SANITIZE=ON -DD2K_BUILD_TESTS=ON to build the sanitized test suite in the
+# same tree.
 # Usage: tools/fuzz/run.sh SECONDS [TARGET...]   (targets: pfile component_db configuration
 #        population path_file polyhedra_file module_db robot task; default all)
 set -uo pipefail
@@ -39,7 +42,7 @@ start=$SECONDS
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-  -DD2K_FUZZ=ON -DD2K_BUILD_TESTS=OFF >"$build/cmake.log" 2>&1 || { cat "$build/cmake.log" >&2; exit 1; }
+  -DD2K_FUZZ=ON -DD2K_BUILD_TESTS=OFF ${D2K_FUZZ_CMAKE_ARGS:-} >"$build/cmake.log" 2>&1 || { cat "$build/cmake.log" >&2; exit 1; }
 cmake --build "$build" -j"$jobs" --target "${targets[@]/#/fuzz_}" >"$build/build.log" 2>&1 ||
   { tail -50 "$build/build.log" >&2; echo "$0: build failed (log: $build/build.log)" >&2; exit 1; }
 built=$((SECONDS - start))

@@ -1,6 +1,7 @@
 #include "d2k/io/input_error.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
@@ -40,6 +41,15 @@ std::string quoted(const std::string& text) {
 std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open file for reading");
+  // a regular file says its size: an over-large one is refused before it is read
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes) {
+      throw InputError({path, 0, 0}, "expected a file of at most " + std::to_string(max_bytes) + " bytes, found " +
+                                         std::to_string(size) + " bytes");
+    }
+  }
   std::string text;
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {

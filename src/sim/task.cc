@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -35,6 +36,19 @@ double positive(const PFile& p, const std::string& ctx, const std::string& name,
 double positive(const PFile& p, const std::string& ctx, const std::string& name) {
   if (!p.has(ctx, name)) p.get_double(ctx, name);  // throws the missing-variable error
   return positive(p, ctx, name, 0);
+}
+
+// simulation steps a duration may take at most: the evaluator counts steps in an int (the
+// stuck window) and a long (the timeout), and no evaluation could finish more anyway
+constexpr double kMaxSimSteps = 1e9;
+
+// a duration that is at most kMaxSimSteps steps of dt
+void check_steps(const PFile& p, const std::string& ctx, const std::string& name, double duration, double dt) {
+  if (duration / dt > kMaxSimSteps) {
+    char found[64];
+    std::snprintf(found, sizeof found, "%.6g", duration / dt);
+    fail_at(p, ctx, name, "expected `" + name + "` to be at most 1e9 steps of dt, found " + found + " steps");
+  }
 }
 
 void read_path(const PFile& p, const std::string& ctx, bool relative, Task& t) {
@@ -146,6 +160,7 @@ void read_component(const PFile& p, int n, Task& t, bool& have_solver, bool& hav
     t.sri.gradient_step_size = p.get_double(ctx, "gradientStepSize", t.sri.gradient_step_size);
     t.sri.do_gradient_descent = p.get_int(ctx, "doGradientDescent", t.sri.do_gradient_descent);
     t.stuck_time = positive(p, ctx, "stuckTime", t.stuck_time);
+    check_steps(p, ctx, "stuckTime", t.stuck_time, t.dt);
     p.get_string(ctx, "label", "");
   } else if (cls == "pidController") {
     t.pid.kp = positive(p, ctx, "kp", t.pid.kp);
@@ -222,6 +237,7 @@ Task read_task(const PFile& p) {
   if (n < 1 || n > 1000) fail_at(p, ev, "numComponents", "expected numComponents in 1..1000");
   t.dt = positive(p, ev, "dt");
   t.sim_timeout = positive(p, ev, "simTimeout");
+  check_steps(p, ev, "simTimeout", t.sim_timeout, t.dt);
   t.max_realtime = positive(p, ev, "maxRealtime", t.max_realtime);
   t.random_seed = p.get_int(ev, "randomSeed", 0);
   p.get_int(ev, "verboseLevel", 1);

@@ -39,7 +39,7 @@ std::string quoted(const std::string& text);
 constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{256} << 20;
 
 // reads a whole file, in chunks, so that a device or pipe without a size (a p-file naming
-// /dev/zero) cannot exhaust memory
+// /dev/zero) cannot exhaust memory; a regular file larger than max_bytes is refused unread
 // @throws InputError naming the file when it cannot be read or holds more than max_bytes
 std::string read_text_file(const std::string& path, std::uintmax_t max_bytes = kMaxTextFileBytes);
 

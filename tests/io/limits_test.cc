@@ -18,6 +18,7 @@
 #include "d2k/model/instantiate.h"
 #include "d2k/sim/task.h"
 #include "d2k/synth/module_db.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -25,14 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kLimits = D2K_SOURCE_DIR "/tests/data/limits/";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 const ComponentDB& catalog() {
   static const ComponentDB db = read_component_db(D2K_SOURCE_DIR "/components/d2k.db");
@@ -40,8 +34,8 @@ const ComponentDB& catalog() {
 }
 
 // a sparse file of the given size: costs no disk, and a reader that read it would hold it all
-std::string sparse_file(const std::string& name, std::uintmax_t bytes) {
-  const std::string path = (fs::temp_directory_path() / ("d2k_limits_" + std::to_string(::getpid()) + "_" + name)).string();
+std::string sparse_file(const test::ScratchDir& dir, const std::string& name, std::uintmax_t bytes) {
+  const std::string path = (dir / name).string();
   std::FILE* f = std::fopen(path.c_str(), "wb");
   EXPECT_NE(f, nullptr) << path;
   if (f) std::fclose(f);
@@ -72,18 +66,17 @@ TEST(Limits, OversizedFilesAreRefusedUnread) {
       {"moduleDB.l", kMaxModuleDBFileBytes, [](const std::string& p) { read_module_db(p); },
        "expected a file of at most 1048576 bytes, found 1048577 bytes"},
   };
+  const test::ScratchDir dir("limits");
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::string path = sparse_file(c.name, c.limit + 1);
+    const std::string path = sparse_file(dir, c.name, c.limit + 1);
     EXPECT_EQ(error_of([&] { c.read(path); }), path + ": " + c.message);
-    fs::remove(path);
   }
-  // at the limit a file is read (and then rejected for what it holds: NUL bytes)
-  const std::string path = sparse_file("at_limit.txt", 1 << 20);
-  EXPECT_EQ(error_of([&] { read_text_file(path, 1 << 20); }), "no error");
+  // a file at the limit is read
+  const std::string path = sparse_file(dir, "at_limit.txt", 1 << 20);
+  EXPECT_EQ(read_text_file(path, 1 << 20).size(), 1u << 20);
   EXPECT_EQ(error_of([&] { read_text_file(path, (1 << 20) - 1); }),
             path + ": expected a file of at most 1048575 bytes, found 1048576 bytes");
-  fs::remove(path);
 }
 
 // a chain of n modules: base, n - 2 tubes, tool

@@ -3,40 +3,18 @@
 // children): the run completes, and evaluations.csv gives each its status and its reason.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
-#include <filesystem>
+#include <cmath>
 #include <sstream>
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
 #include "d2k/synth/synthesizer.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
 
-namespace fs = std::filesystem;
 const std::string kPm = D2K_SOURCE_DIR "/tests/data/bad_designs/pm.p";
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("d2k_bad_designs_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-// runs `d2k ARGS`; the exit status (-1 when killed by a signal) and what it printed
-std::pair<int, std::string> d2k(const std::string& args) {
-  const std::string command = std::string(D2K_BINARY) + " " + args + " 2>&1";
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 struct Row {
   std::string status;     // ok or failed
@@ -98,10 +76,11 @@ void expect_the_bad_designs(const std::vector<Row>& r) {
 }
 
 TEST(BadDesigns, SynthRunCompletesAndLogsEachFailureWithItsReason) {
-  const fs::path out = scratch("cli");
-  const auto [status, text] = d2k("synth " + kPm + " --out " + out.string() + " --threads 2 --seed 1 --quiet");
-  ASSERT_EQ(status, 0) << text;
-  EXPECT_NE(text.find("stopped: evaluation budget (debugLimit / --budget) reached"), std::string::npos) << text;
+  const test::ScratchDir scratch("bad_designs_cli");
+  const std::filesystem::path out = scratch / "out";
+  const test::CommandResult r0 = test::d2k_command("synth " + kPm + " --out " + out.string() + " --threads 2 --seed 1 --quiet");
+  ASSERT_EQ(r0.status, 0) << r0.out;
+  EXPECT_NE(r0.out.find("stopped: evaluation budget (debugLimit / --budget) reached"), std::string::npos) << r0.out;
   const std::vector<Row> r = rows(read_text_file((out / "evaluations.csv").string()));
   // the eight read designs, then one batch of 16 children (debugLimit 24)
   EXPECT_EQ(r.size(), 24u);
@@ -109,19 +88,21 @@ TEST(BadDesigns, SynthRunCompletesAndLogsEachFailureWithItsReason) {
   // a failed child says why; every row is ok or failed
   for (size_t i = 8; i < r.size(); ++i) {
     EXPECT_TRUE(r[i].status == "ok" || r[i].status == "failed") << i;
-    if (r[i].status == "failed") EXPECT_FALSE(r[i].reason.empty()) << i;
+    if (r[i].status == "failed") {
+      EXPECT_FALSE(r[i].reason.empty()) << i;
+    }
   }
   // the run's files are whole: the final population reads back with its metric values
   const auto pop = read_population((out / "pop.l").string());
   EXPECT_EQ(pop.size(), 8u);
   for (const auto& e : pop) EXPECT_EQ(e.metrics.size(), 3u);
-  fs::remove_all(out);
 }
 
 // the same through the library on four threads: the population keeps the failed designs
 // with NaN metrics and their reasons
 TEST(BadDesigns, SynthesizeMarksTheFailedDesigns) {
-  const fs::path out = scratch("api");
+  const test::ScratchDir scratch("bad_designs_api");
+  const std::filesystem::path out = scratch / "out";
   SynthOptions o;
   o.threads = 4;
   o.out_dir = out.string();
@@ -138,7 +119,6 @@ TEST(BadDesigns, SynthesizeMarksTheFailedDesigns) {
     for (double v : ind.raw) EXPECT_TRUE(std::isnan(v));
   }
   EXPECT_EQ(failed, 4);
-  fs::remove_all(out);
 }
 
 }  // namespace

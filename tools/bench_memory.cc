@@ -28,6 +28,7 @@ Run run(const std::string& pm, int budget, const std::string& out_dir) {
   const std::string log = out_dir + ".txt";
   const std::string b = std::to_string(budget);
   const auto t0 = std::chrono::steady_clock::now();
+  std::fflush(stdout);  // or the child would write what is still buffered once more
   const pid_t pid = fork();
   if (pid == 0) {
     std::FILE* f = std::freopen(log.c_str(), "w", stdout);

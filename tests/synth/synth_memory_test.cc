@@ -1,7 +1,9 @@
 // A long synthesis run holds steady memory: the peak resident set of `d2k synth` after 5 times
-// as many evaluations stays within a generous bound of the short run's. What a run may hold
-// grows only until the model cache is full (64 compiled designs); a leak or a log kept in
-// memory grows with every evaluation.
+// as many evaluations stays within a generous bound of the short run's. What a run holds grows
+// until the model cache (64 compiled designs) and the allocator settle, and with the size of
+// the designs (tests/data/synth_memory/pm.p has no operator that grows them); a leak or a log
+// kept in memory grows with every evaluation. Measured (tools/bench_memory): 171 MB after 300
+// evaluations, 245 after 600, 288 after 1500 and 288 after 3000.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
@@ -61,16 +63,16 @@ constexpr bool kSanitized = false;
 TEST(SynthMemory, FiveTimesTheEvaluationsInAboutTheSameMemory) {
   if (kSanitized) GTEST_SKIP() << "resident memory is not the program's own under AddressSanitizer";
   const test::ScratchDir dir("synth_memory");
-  // 300 evaluations fill the model cache; the task simulates 5 steps, so compiles dominate
-  const Peak shorter = synth_peak(300, (dir / "short").string());
-  const Peak longer = synth_peak(1500, (dir / "long").string());
+  // the task simulates 5 steps, so creating and compiling designs dominate
+  const Peak shorter = synth_peak(600, (dir / "short").string());
+  const Peak longer = synth_peak(3000, (dir / "long").string());
   ASSERT_TRUE(shorter.ok && longer.ok);
   // both read back whole: every evaluation is in the log
-  for (const auto& [name, n] : {std::pair<const char*, int>{"short", 300}, {"long", 1500}}) {
+  for (const auto& [name, n] : {std::pair<const char*, int>{"short", 600}, {"long", 3000}}) {
     const std::string log = read_text_file((dir / name / "evaluations.csv").string());
     EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), n + 1) << name;
   }
-  // generous: 1200 more evaluations may cost 100 MB (80 KB each) beyond a quarter more than
+  // generous: 2400 more evaluations may cost 100 MB (40 KB each) beyond a quarter more than
   // the short run; a leaked mjData or model per evaluation would be gigabytes
   const long bound = shorter.kb + shorter.kb / 4 + 100 * 1024;
   EXPECT_LE(longer.kb, bound) << "short run " << shorter.kb / 1024 << " MB, long run " << longer.kb / 1024 << " MB";

@@ -1,3 +1,4 @@
+// synth_memory: the synth_run task (arm_path) cut to 0.05 s of simulated time
 // arm_path: a fixed-base arm traces a multi-segment path with stops (kinematic simulation).
 char evalType[] = "pathEvaluator";
 

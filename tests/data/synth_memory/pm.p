@@ -1,6 +1,6 @@
-// arm_path synthesis: evolve a fixed-base arm that traces the path of eval.p, then make it
-// able to do so with its own motors, then light. Requirement Prioritization: the groups are
-// completion (priority 0), actuator saturation (1), mass (2).
+// memory of a long run (tests/synth/synth_memory_test.cc, tools/bench_memory): the synth_run pm
+// with no evaluation limit of its own (--budget decides) on eval.p, the synth_run task cut to
+// 0.05 s (5 steps), so that a run is mostly creating, compiling and logging designs
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";
@@ -15,6 +15,11 @@ int maxIndividuals = 6000;
 int stageLimit = 100;
 int minLimit = 40;
 int debugLimit = 0;
+// no operator that grows a design (insertions, subgraph crossovers): designs stay the size
+// the kernels and the initial insertions make, so memory tells evaluations, not bloat, apart
+double insertionRate = 0;
+double xoverRate = 0;
+double cpXoverRate = 0;
 
 int numFilters = 2;
 int numMetrics = 3;

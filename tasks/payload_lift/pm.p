@@ -1,0 +1,75 @@
+// payload_lift synthesis: evolve, from a base and a tool (kernel.l), a fixed-base arm that
+// carries the 4 kg box of eval.p along its path in dynamic simulation; then one whose motors
+// are never asked for more than their peak torque; then a light one. Requirement
+// Prioritization: the groups are completion (priority 0), actuator saturation (1), mass (2).
+// The default run takes about a minute on two cores (tasks/README.md).
+int readPopulation = 0;
+int numTaskParams = 0;
+char evalType[] = "pathEvaluator";
+char evalParamFile[] = "eval.p";
+char componentDBFilename[] = "../../components/d2k.db";
+char moduleDBFilename[] = "moduleDB.l";
+char kernelFilename[] = "kernel.l";
+
+int popSize = 40;
+int initPopSize = 120;
+int creationTimeout = 100000;  // most kernels grown at random have too few joints for dofFilter
+int maxIndividuals = 6000;
+int minLimit = 150;
+int stageLimit = 300;
+int debugLimit = 1200;   // the default run: about a minute on two cores
+
+int numFilters = 2;
+int numMetrics = 4;
+enum selectionMode = req;
+
+// five joints at least: the tool must stay pointing down while it moves in x, y and z
+#filter0
+char class[] = "dofFilter";
+int min = 5;
+int max = 7;
+
+#filter1
+char class[] = "endPointFilter";
+int min = 1;
+int max = 1;
+
+#metric0
+char name[] = "pathCompletionMetric";
+double min = 0;
+double max = 1;
+double afdi = 0.05;
+int priority = 0;
+char op[] = ">=";
+double thresh = 1;
+
+// shaping only (NOP): an arm too heavy for its motors never reaches the start of the path,
+// so completion alone is 0 for nearly every early design and gives selection nothing to
+// go on; the average saturation ranks them by how close their motors come to holding the
+// arm and the box. AVG, not MAX: a PID that falls behind winds up, and its MAX says little.
+#metric1
+char name[] = "actuatorSaturationMetric";
+enum mode = AVG;
+double min = 0;
+double max = 20;
+double afdi = -1;
+int priority = 0;
+char op[] = "NOP";
+
+#metric2
+char name[] = "actuatorSaturationMetric";
+enum mode = MAX;
+double min = 0;
+double max = 10;
+double afdi = -0.2;
+int priority = 1;
+char op[] = "<=";
+double thresh = 1;
+
+#metric3
+char name[] = "massMetric";
+double min = 0;
+double max = 100;
+double afdi = -2;
+int priority = 2;
+char op[] = "NOP";

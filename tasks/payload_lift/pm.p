@@ -20,7 +20,7 @@ int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
 
 int numFilters = 2;
-int numMetrics = 4;
+int numMetrics = 5;
 enum selectionMode = req;
 
 // five joints at least: the tool must stay pointing down while it moves in x, y and z
@@ -44,9 +44,12 @@ char op[] = ">=";
 double thresh = 1;
 
 // shaping only (NOP): an arm too heavy for its motors never reaches the start of the path,
-// so completion alone is 0 for nearly every early design and gives selection nothing to
-// go on; the average saturation ranks them by how close their motors come to holding the
-// arm and the box. AVG, not MAX: a PID that falls behind winds up, and its MAX says little.
+// so completion alone is 0 for nearly every early design and gives selection nothing to go
+// on. Metric 1 ranks them by how close their motors come to holding the arm and the box (AVG,
+// not MAX: a PID that falls behind winds up, and its MAX says little); metric 2, clipped at
+// 3 s, keeps that from favouring arms that stop at once (stuck) and so saturate nothing.
+// Every arm that completes the path takes longer than 3 s, so metric 2 is then the same
+// for all of them.
 #metric1
 char name[] = "actuatorSaturationMetric";
 enum mode = AVG;
@@ -57,6 +60,14 @@ int priority = 0;
 char op[] = "NOP";
 
 #metric2
+char name[] = "timeMetric";
+double min = 0;
+double max = 3;
+double afdi = 0.5;
+int priority = 0;
+char op[] = "NOP";
+
+#metric3
 char name[] = "actuatorSaturationMetric";
 enum mode = MAX;
 double min = 0;
@@ -66,7 +77,7 @@ int priority = 1;
 char op[] = "<=";
 double thresh = 1;
 
-#metric3
+#metric4
 char name[] = "massMetric";
 double min = 0;
 double max = 100;

@@ -1,0 +1,83 @@
+// payload_synth: tasks/payload_lift/pm.p with a small population and budget for the
+// synthesis success test (tests/synth/payload_synth_test.cc), on the short lift of eval.p.
+int readPopulation = 0;
+int numTaskParams = 0;
+char evalType[] = "pathEvaluator";
+char evalParamFile[] = "eval.p";
+char componentDBFilename[] = "../../../components/d2k.db";
+char moduleDBFilename[] = "../../../tasks/payload_lift/moduleDB.l";
+char kernelFilename[] = "kernel.l";
+
+int popSize = 10;
+int initPopSize = 20;
+int creationTimeout = 100000;  // most kernels grown at random have too few joints for dofFilter
+int maxIndividuals = 6000;
+int minLimit = 30;
+int stageLimit = 60;
+int debugLimit = 96;
+
+int numFilters = 2;
+int numMetrics = 5;
+enum selectionMode = req;
+
+// five joints at least: the tool must stay pointing down while it moves in x, y and z
+#filter0
+char class[] = "dofFilter";
+int min = 5;
+int max = 7;
+
+#filter1
+char class[] = "endPointFilter";
+int min = 1;
+int max = 1;
+
+#metric0
+char name[] = "pathCompletionMetric";
+double min = 0;
+double max = 1;
+double afdi = 0.05;
+int priority = 0;
+char op[] = ">=";
+double thresh = 1;
+
+// shaping only (NOP): an arm too heavy for its motors never reaches the start of the path,
+// so completion alone is 0 for nearly every early design and gives selection nothing to go
+// on. Metric 1 ranks them by how close their motors come to holding the arm and the box (AVG,
+// not MAX: a PID that falls behind winds up, and its MAX says little); metric 2, clipped at
+// 3 s, keeps that from favouring arms that stop at once (stuck) and so saturate nothing.
+// Every arm that completes the path takes longer than 3 s, so metric 2 is then the same
+// for all of them.
+#metric1
+char name[] = "actuatorSaturationMetric";
+enum mode = AVG;
+double min = 0;
+double max = 20;
+double afdi = -1;
+int priority = 0;
+char op[] = "NOP";
+
+#metric2
+char name[] = "timeMetric";
+double min = 0;
+double max = 3;
+double afdi = 0.5;
+int priority = 0;
+char op[] = "NOP";
+
+#metric3
+char name[] = "actuatorSaturationMetric";
+enum mode = MAX;
+double min = 0;
+double max = 10;
+double afdi = -0.2;
+int priority = 1;
+char op[] = "<=";
+double thresh = 1;
+
+#metric4
+char name[] = "massMetric";
+double min = 0;
+double max = 100;
+double afdi = -2;
+int priority = 2;
+char op[] = "NOP";

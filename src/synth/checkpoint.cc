@@ -124,6 +124,7 @@ std::string checkpoint_text(const Checkpoint& c) {
             {"randomSearch", c.random_search},
             {"phase", phase_name(c.phase)},
             {"nextBirth", c.next_birth},
+            {"creationTries", c.creation_tries},
             {"evaluations", c.evaluations},
             {"tracker", t},
             {"lastPopLog", c.last_pop_log},
@@ -165,6 +166,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& file) {
   else if (phase == "finished") c.phase = RunPhase::Finished;
   else r.fail("phase", "initial, steady or finished");
   c.next_birth = static_cast<std::uint64_t>(r.count(j, "nextBirth", 0));
+  c.creation_tries = static_cast<int>(r.count(j, "creationTries", 0));
   c.evaluations = r.count(j, "evaluations", 0);
   const json& t = r.at(j, "tracker");
   c.tracker.group = static_cast<int>(r.count(t, "group", 0));

@@ -112,10 +112,9 @@ class Synthesizer {
     tracker_ = &tracker;
     if (!resume_) {
       std::string header = "index,birth,group,status,feasible";
-      for (const auto& m : s_.metrics)
-        header += "," + m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
+      for (const auto& m : s_.metrics) header += "," + metric_column(m);
       write_file_atomically(log_path(), header + ",modules,reason\n");
-      create_initial_population();
+      read_initial_population();
       save_checkpoint();
     }
     if (phase_ == RunPhase::Initial) {
@@ -171,46 +170,55 @@ class Synthesizer {
     return c;
   }
 
-  // the initial population (tutorial: initPopSize designs from the kernels, or readPopulation):
-  // designs that carry fitness join at once, the others wait in pending_ for evaluation
-  void create_initial_population() {
-    if (s_.read_population) {
-      for (auto& e : read_population(s_.pop_filename)) {
-        Individual ind{std::move(e.config), {}, next_birth_++, false, ""};
-        if (s_.read_fitness && !s_.reevaluate_population && e.metrics.size() == s_.metrics.size()) {
-          ind.raw = e.metrics;
-          ind.failed = std::any_of(ind.raw.begin(), ind.raw.end(), [](double v) { return std::isnan(v); });
-          observe(ind);
-          hashes_.insert(ind.config);
-          pop_.push_back(std::move(ind));
-        } else {
-          pending_.push_back(std::move(ind));
-        }
+  // the initial population read from popFilename (readPopulation): designs that carry
+  // fitness join at once, the others wait in pending_ for evaluation
+  void read_initial_population() {
+    if (!s_.read_population) return;
+    for (auto& e : read_population(s_.pop_filename)) {
+      Individual ind{std::move(e.config), {}, next_birth_++, false, ""};
+      if (s_.read_fitness && !s_.reevaluate_population && e.metrics.size() == s_.metrics.size()) {
+        ind.raw = e.metrics;
+        ind.failed = std::any_of(ind.raw.begin(), ind.raw.end(), [](double v) { return std::isnan(v); });
+        observe(ind);
+        hashes_.insert(ind.config);
+        pop_.push_back(std::move(ind));
+      } else {
+        pending_.push_back(std::move(ind));
       }
-      return;
-    }
-    int tries = 0;
-    while (static_cast<int>(pending_.size()) < s_.init_pop_size) {
-      if (tries++ >= s_.creation_timeout) {
-        throw InputError({pfile_.file(), 0, 0},
-                         "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs within creationTimeout = " +
-                             std::to_string(s_.creation_timeout) + " attempts, found only " + std::to_string(pending_.size()));
-      }
-      const std::uint64_t birth = next_birth_++;
-      Configuration c = create(birth);
-      if (acceptable(c, pending_)) pending_.push_back(Individual{std::move(c), {}, birth, false, ""});
     }
   }
 
-  // evaluates pending_ a batch at a time, with a checkpoint after each
-  void evaluate_initial_population() {
-    while (!pending_.empty() && !stop_) {
+  // the next batch of the initial population: from pending_ when read, else initPopSize
+  // designs created from the kernels a batch at a time (so that an evaluation budget or a kill
+  // cuts creation short too); duplicates are checked against the designs already evaluated
+  std::vector<Individual> next_initial_batch() {
+    std::vector<Individual> batch;
+    if (s_.read_population) {
       const size_t n = std::min<size_t>(pending_.size(), kBatchSize);
-      std::vector<Individual> part(std::make_move_iterator(pending_.begin()),
-                                   std::make_move_iterator(pending_.begin() + static_cast<long>(n)));
+      batch.assign(std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.begin() + static_cast<long>(n)));
       pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(n));
-      evaluate_batch(part);
-      for (auto& ind : part) {
+      return batch;
+    }
+    while (static_cast<int>(batch.size()) < kBatchSize && static_cast<int>(pop_.size() + batch.size()) < s_.init_pop_size) {
+      if (creation_tries_++ >= s_.creation_timeout) {
+        throw InputError({pfile_.file(), 0, 0},
+                         "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs within creationTimeout = " +
+                             std::to_string(s_.creation_timeout) + " attempts, found only " + std::to_string(pop_.size() + batch.size()));
+      }
+      const std::uint64_t birth = next_birth_++;
+      Configuration c = create(birth);
+      if (acceptable(c, batch)) batch.push_back(Individual{std::move(c), {}, birth, false, ""});
+    }
+    return batch;
+  }
+
+  // evaluates the initial population a batch at a time, with a checkpoint after each
+  void evaluate_initial_population() {
+    while (!stop_) {
+      std::vector<Individual> batch = next_initial_batch();
+      if (batch.empty()) break;
+      evaluate_batch(batch);
+      for (auto& ind : batch) {
         observe(ind);
         hashes_.insert(ind.config);
         pop_.push_back(std::move(ind));
@@ -276,6 +284,10 @@ class Synthesizer {
     return sum;
   }
 
+  static std::string metric_column(const MetricSpec& m) {
+    return m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
+  }
+
   std::string log_path() const { return (fs::path(opt_.out_dir) / "evaluations.csv").string(); }
 
   // evaluations.csv gets the rows of the evaluations since the last flush
@@ -298,6 +310,7 @@ class Synthesizer {
     c.population = pop_;
     c.pending = pending_;
     c.next_birth = next_birth_;
+    c.creation_tries = creation_tries_;
     c.evaluations = evaluations_;
     c.tracker = tracker_->state();
     c.last_pop_log = last_pop_log_;
@@ -323,6 +336,7 @@ class Synthesizer {
     pop_ = c.population;
     pending_ = c.pending;
     next_birth_ = c.next_birth;
+    creation_tries_ = c.creation_tries;
     evaluations_ = c.evaluations;
     last_pop_log_ = c.last_pop_log;
     last_optimal_log_ = c.last_optimal_log;
@@ -351,7 +365,6 @@ class Synthesizer {
   }
 
   void evaluate_batch(std::vector<Individual>& batch) {
-    const auto t0 = Clock::now();
     const int n = static_cast<int>(batch.size());
     std::vector<double> seconds(threads_, 0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
@@ -373,7 +386,6 @@ class Synthesizer {
       seconds[omp_get_thread_num()] += std::chrono::duration<double>(Clock::now() - e0).count();
     }
     for (double s : seconds) eval_seconds_ += s;
-    (void)t0;
   }
 
   // counts an evaluation with the requirement tracker and logs it
@@ -515,7 +527,8 @@ class Synthesizer {
         const double f = tracker_->scoring().log_fitness(i.raw);
         if (f > top_f) top_f = f, top = &i;
       }
-      for (size_t k = 0; k < s_.metrics.size() && k < 4; ++k) best += " " + s_.metrics[k].name + "=" + fixed(top->raw[k]);
+      // the metrics of the groups so far, named as in evaluations.csv
+      for (size_t k : tracker_->scoring().active()) best += " " + metric_column(s_.metrics[k]) + "=" + fixed(top->raw[k]);
     }
     const double eta = rate > 0 ? (budget - evaluations_) / rate : 0;
     // on a terminal one line redrawn in place; in a log a line every ten seconds
@@ -586,6 +599,7 @@ class Synthesizer {
   std::vector<Individual> pop_, pending_;
   std::unordered_set<Configuration> hashes_;
   std::uint64_t next_birth_ = 0;
+  int creation_tries_ = 0;  // designs created for the initial population, accepted or not
   std::int64_t evaluations_ = 0;
   std::optional<std::string> stop_;
   std::int64_t last_pop_log_ = -1, last_optimal_log_ = -1;

@@ -24,6 +24,7 @@ Checkpoint sample() {
   c.population.push_back({arm, {0.5, -INFINITY, 3}, 18, false, ""});
   c.pending.push_back({arm, {}, 40, false, ""});
   c.next_birth = 41;
+  c.creation_tries = 57;
   c.evaluations = 38;
   c.tracker = {1, 38, 30, 33, false};
   c.last_pop_log = 2;
@@ -51,6 +52,7 @@ TEST(Checkpoint, EveryFieldComesBackFromItsText) {
   ASSERT_EQ(d.pending.size(), 1u);
   EXPECT_TRUE(d.pending[0].raw.empty());
   EXPECT_EQ(d.next_birth, 41u);
+  EXPECT_EQ(d.creation_tries, 57);
   EXPECT_EQ(d.evaluations, 38);
   EXPECT_EQ(d.tracker.group, 1);
   EXPECT_EQ(d.tracker.group_start, 30);

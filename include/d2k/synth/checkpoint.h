@@ -15,7 +15,7 @@
 namespace d2k {
 
 enum class RunPhase {
-  Initial,   // evaluating the initial population: population done, pending still to evaluate
+  Initial,   // creating and evaluating the initial population
   Steady,    // the steady-state loop
   Finished,  // stopped; stop says why
 };
@@ -28,8 +28,9 @@ struct Checkpoint {
   bool random_search = false;
   RunPhase phase = RunPhase::Initial;
   std::vector<Individual> population;
-  std::vector<Individual> pending;  // Initial: created, not yet evaluated
+  std::vector<Individual> pending;  // Initial, readPopulation: read, not yet evaluated
   std::uint64_t next_birth = 0;
+  int creation_tries = 0;           // Initial: designs created from the kernels so far
   std::int64_t evaluations = 0;     // rows of evaluations.csv that belong to the run
   TrackerState tracker;
   std::int64_t last_pop_log = -1, last_optimal_log = -1;  // popNNNN/optimalNNNN files written

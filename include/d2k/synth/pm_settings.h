@@ -12,7 +12,7 @@
 namespace d2k {
 
 // largest popSize and initPopSize (bounds the memory a population may take)
-constexpr int kMaxPopulationSize = 1000000;
+constexpr int kMaxPopulationSize = 100000;  // popSize, initPopSize: the initial population is held whole (about 4 KB a design)
 
 // rates of the genetic operators (probabilities per new design) and their switches
 struct OperatorSettings {

@@ -1,4 +1,4 @@
-// expect: <file>:10:15: expected `popSize` of at most 1000000, found 2000000
+// expect: <file>:10:15: expected `popSize` of at most 100000, found 2000000
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -462,7 +462,12 @@ class Synthesizer {
 
   std::vector<PopulationEntry> entries(const std::vector<Individual>& inds) const {
     std::vector<PopulationEntry> out;
-    for (const auto& i : inds) out.push_back({i.config, i.raw});
+    // a design whose evaluation failed has no fitness to give (its values are NaN): it is
+    // written without metrics, so readPopulation + readFitness evaluates it again
+    for (const auto& i : inds) {
+      const bool any_nan = std::any_of(i.raw.begin(), i.raw.end(), [](double v) { return std::isnan(v); });
+      out.push_back({i.config, any_nan ? std::vector<double>{} : i.raw});
+    }
     return out;
   }
 

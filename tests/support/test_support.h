@@ -16,6 +16,19 @@
 
 namespace d2k::test {
 
+// built with AddressSanitizer (gcc or clang): tests of search quality or resident memory skip
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // a finished command
 struct CommandResult {
   int status = -1;  // exit status; -1 when it could not start or did not exit normally

@@ -92,10 +92,11 @@ TEST(BadDesigns, SynthRunCompletesAndLogsEachFailureWithItsReason) {
       EXPECT_FALSE(r[i].reason.empty()) << i;
     }
   }
-  // the run's files are whole: the final population reads back with its metric values
+  // the run's files are whole: the final population reads back, each design with its three
+  // metric values or, when its evaluation failed, with none
   const auto pop = read_population((out / "pop.l").string());
   EXPECT_EQ(pop.size(), 8u);
-  for (const auto& e : pop) EXPECT_EQ(e.metrics.size(), 3u);
+  for (const auto& e : pop) EXPECT_TRUE(e.metrics.size() == 3u || e.metrics.empty()) << e.metrics.size();
 }
 
 // the same through the library on four threads: the population keeps the failed designs
@@ -119,6 +120,16 @@ TEST(BadDesigns, SynthesizeMarksTheFailedDesigns) {
     for (double v : ind.raw) EXPECT_TRUE(std::isnan(v));
   }
   EXPECT_EQ(failed, 4);
+  // pop.l writes the failed designs without metrics (they have no fitness to give: NaN is not
+  // a value of the format), the others with theirs
+  const auto pop = read_population((out / "pop.l").string());
+  ASSERT_EQ(pop.size(), s.population.size());
+  int without = 0;
+  for (const auto& e : pop) {
+    if (e.metrics.empty()) ++without;
+    for (double v : e.metrics) EXPECT_FALSE(std::isnan(v));
+  }
+  EXPECT_EQ(without, 4);
 }
 
 }  // namespace

@@ -51,17 +51,40 @@ std::int64_t checkpointed(const fs::path& dir) {
   }
 }
 
+// checkpointed(), parsing the file only when it was replaced: the watch must not take the CPU
+// from the run it watches (under the sanitizers a parse costs milliseconds)
+class CheckpointWatch {
+ public:
+  explicit CheckpointWatch(fs::path dir) : file_(std::move(dir) / "checkpoint.json") {}
+  std::int64_t evaluations() {
+    std::error_code ec;
+    const auto t = fs::last_write_time(file_, ec);
+    if (ec) return -1;
+    if (t != seen_) {
+      seen_ = t;
+      evaluations_ = checkpointed(file_.parent_path());
+    }
+    return evaluations_;
+  }
+
+ private:
+  fs::path file_;
+  fs::file_time_type seen_{};
+  std::int64_t evaluations_ = -1;
+};
+
 // waits for the process, killing it as planned; gives its exit status, or -signal
 int finish(pid_t pid, const fs::path& dir, std::optional<KillPlan> plan) {
   int status = 0;
+  CheckpointWatch watch(dir);
   while (plan) {
     if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-    if (checkpointed(dir) >= plan->evaluations) {
+    if (watch.evaluations() >= plan->evaluations) {
       std::this_thread::sleep_for(std::chrono::duration<double>(plan->delay));
       kill(pid, SIGKILL);
       break;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);

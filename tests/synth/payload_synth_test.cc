@@ -2,6 +2,8 @@
 // small budget the pm finds arms whose actuators carry the 4 kg box along the lift without
 // saturating (feasible for the saturation group).
 #include <gtest/gtest.h>
+
+#include "support/test_support.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,6 +19,7 @@
 
 namespace d2k {
 namespace {
+
 
 namespace fs = std::filesystem;
 const std::string kBundledPm = D2K_SOURCE_DIR "/tasks/payload_lift/pm.p";
@@ -95,6 +98,8 @@ constexpr std::uint64_t kSeeds = 4;
 constexpr int kNeeded = 1;
 
 TEST(PayloadSynth, FindsArmsThatCarryTheBoxWithASmallBudget) {
+  // a success rate says nothing about memory safety, and the sanitizers make the 4 runs 8x slower
+  if (test::kSanitized) GTEST_SKIP() << "a search-quality test: run in the normal build";
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
     SCOPED_TRACE(seed);

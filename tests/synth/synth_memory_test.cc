@@ -46,22 +46,10 @@ Peak synth_peak(int budget, const std::string& out) {
   return p;
 }
 
-// the sanitizers' shadow memory and quarantine make the resident set say nothing about the
-// program's own memory (LeakSanitizer checks for leaks there)
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
-
 TEST(SynthMemory, FiveTimesTheEvaluationsInAboutTheSameMemory) {
-  if (kSanitized) GTEST_SKIP() << "resident memory is not the program's own under AddressSanitizer";
+  // the sanitizers' shadow memory and quarantine make the resident set say nothing about the
+  // program's own memory (LeakSanitizer checks for leaks there)
+  if (test::kSanitized) GTEST_SKIP() << "resident memory is not the program's own under AddressSanitizer";
   const test::ScratchDir dir("synth_memory");
   // the task simulates 5 steps, so creating and compiling designs dominate
   const Peak shorter = synth_peak(600, (dir / "short").string());

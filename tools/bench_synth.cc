@@ -9,11 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "d2k/io/input_error.h"
+#include "d2k/report/run_log.h"
 #include "d2k/synth/synthesizer.h"
 
 namespace {
@@ -28,42 +29,27 @@ struct PayloadFigures {
   double seconds = 0;
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  // getline drops a last empty cell (the reason of a completed evaluation)
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 PayloadFigures payload_figures(const std::string& log_file) {
   PayloadFigures f;
-  std::stringstream log(d2k::read_text_file(log_file));
-  std::string line;
-  std::getline(log, line);
-  const std::vector<std::string> header = split(line);
-  size_t completion = header.size(), saturation = header.size(), mass = header.size();
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == "pathCompletionMetric") completion = i;
-    if (header[i] == "actuatorSaturationMetric.MAX") saturation = i;
-    if (header[i] == "massMetric") mass = i;
-  }
-  if (completion == header.size() || saturation == header.size() || mass == header.size()) {
+  const d2k::RunLog log = d2k::read_run_log(log_file);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(log.metrics.begin(), log.metrics.end(), name) - log.metrics.begin());
+  };
+  const size_t completion = column("pathCompletionMetric"), saturation = column("actuatorSaturationMetric.MAX"),
+               mass = column("massMetric");
+  if (std::max({completion, saturation, mass}) >= log.metrics.size()) {
     std::fprintf(stderr, "%s: expected pathCompletionMetric, actuatorSaturationMetric.MAX and massMetric columns\n",
                  log_file.c_str());
     return f;
   }
-  while (std::getline(log, line)) {
-    const std::vector<std::string> row = split(line);
-    if (row.size() < header.size()) continue;
+  for (const d2k::RunLogRow& row : log.rows) {
     ++f.evaluations;
-    if (row[3] != "ok" || std::stod(row[completion]) < 1) continue;
+    if (!row.ok || row.metrics[completion] < 1) continue;
     ++f.completed;
-    if (std::stod(row[saturation]) > 1) continue;
+    if (row.metrics[saturation] > 1) continue;
     ++f.feasible;
-    if (f.first_feasible < 0) f.first_feasible = std::stoi(row[0]);
-    const double m = std::stod(row[mass]);
+    if (f.first_feasible < 0) f.first_feasible = static_cast<int>(row.index);
+    const double m = row.metrics[mass];
     if (std::isnan(f.best_mass) || m < f.best_mass) f.best_mass = m;
   }
   return f;

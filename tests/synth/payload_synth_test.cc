@@ -3,11 +3,12 @@
 // saturating (feasible for the saturation group).
 #include <gtest/gtest.h>
 
+#include "d2k/report/run_log.h"
 #include "support/test_support.h"
 #include <unistd.h>
 
 #include <filesystem>
-#include <sstream>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -31,34 +32,20 @@ std::string out_dir(const std::string& name) {
   return p.string();
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  // getline drops a last empty cell (the reason of a completed evaluation)
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 // whether the run's evaluation log holds a design that completes the path with its actuators
 // never above their peak (MAX saturation <= 1): feasible for the saturation group, whether or
 // not the run had reached that group when it evaluated the design
 bool found_feasible_design(const std::string& log_file) {
-  std::stringstream log(read_text_file(log_file));
-  std::string line;
-  std::getline(log, line);
-  const std::vector<std::string> header = split(line);
-  size_t completion = header.size(), saturation = header.size();
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == "pathCompletionMetric") completion = i;
-    if (header[i] == "actuatorSaturationMetric.MAX") saturation = i;
-  }
-  EXPECT_LT(completion, header.size()) << line;
-  EXPECT_LT(saturation, header.size()) << line;
-  while (std::getline(log, line)) {
-    const std::vector<std::string> row = split(line);
-    if (row.size() < header.size() || row[3] != "ok") continue;
-    if (std::stod(row[completion]) >= 1 && std::stod(row[saturation]) <= 1) return true;
+  const RunLog log = read_run_log(log_file);
+  const auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(log.metrics.begin(), log.metrics.end(), name) - log.metrics.begin());
+  };
+  const size_t completion = column("pathCompletionMetric"), saturation = column("actuatorSaturationMetric.MAX");
+  EXPECT_LT(completion, log.metrics.size());
+  EXPECT_LT(saturation, log.metrics.size());
+  if (completion >= log.metrics.size() || saturation >= log.metrics.size()) return false;
+  for (const RunLogRow& row : log.rows) {
+    if (row.ok && row.metrics[completion] >= 1 && row.metrics[saturation] <= 1) return true;
   }
   return false;
 }

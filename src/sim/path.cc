@@ -282,7 +282,10 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     // on the slerp between the via points
     const double t_lin = d > 0 && lin_cap > 0 ? d / lin_cap : 0;   // s, at the limits
     const double t_ang = th > 0 && ang_cap > 0 ? th / ang_cap : 0;
-    if (t_ang > t_lin) {
+    // (a tie within rounding goes to the linear law: both finishing within this step is a
+    // common tie, and rounding must not pick the law, or a change in the last digit of the
+    // Jacobian changes the trajectory)
+    if (t_ang > t_lin * (1 + 1e-9)) {
       cmd.angular = angular_command(s_ang);
       const double rate = std::max(0.0, cmd.angular.dot(axis)) / th;  // 1/s
       cmd.linear = linear_command(std::min(lin_cap, rate * d));

@@ -215,6 +215,31 @@ TEST(PathFollower, CallsAreCheckedForFrameAndStep) {
                  "path: the frame pose and velocity must be finite");
 }
 
+TEST(PathFollower, RoundingDoesNotPickTheLeadingLaw) {
+  // so close to a stop point that the linear and the angular motion could both finish within
+  // the step: their times at the limits tie at dt, to rounding. The two proportional laws
+  // differ (kp 4/s, qkp 8/s), so a law picked by rounding would double the command for some
+  // of these poses; the linear law leads at every one.
+  const double dt = 0.01;
+  const Eigen::Quaterniond goal(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  ViaPoint stop = via(true, {0.2, 0.1, 0.3}, goal);
+  stop.tol = stop.angle_tol = 1e-12;
+  PathSpec spec = spec_of({stop});
+  spec.max_omega_dot = 4.0;
+  const PathGains gains = path_gains(spec);
+  ASSERT_EQ(gains.kp, 4.0);
+  ASSERT_EQ(gains.qkp, 8.0);
+  for (int k = 1; k <= 200; ++k) {
+    const Eigen::Vector3d offset = Eigen::Vector3d(1, -2, 0.5).normalized() * (1e-7 * k);
+    const double turn = 2e-7 * k;
+    PathFollower f(spec);
+    const Twist cmd = f.compute_velocity(
+        pose_at(stop.position - offset, goal * Eigen::Quaterniond(Eigen::AngleAxisd(-turn, Eigen::Vector3d::UnitX()))), {}, dt);
+    EXPECT_NEAR(cmd.linear.norm() / offset.norm(), gains.kp, 1e-6) << "pose " << k;
+    EXPECT_NEAR(cmd.angular.norm() / turn, gains.kp, 1e-6) << "pose " << k;
+  }
+}
+
 TEST(PathGains, FollowFromTheBounds) {
   PathSpec s = spec_of({via(true, {0, 0, 0})});
   PathGains g = path_gains(s);

@@ -1,7 +1,6 @@
 // Cost of a full evaluation against a bare MuJoCo loop over the same model and step count,
 // for every bundled task: dynamic tasks against mj_step (zero ctrl, and the evaluation's own
-// efforts replayed), kinematic ones against mj_kinematics + mj_comPos + mj_jacSite per step
-// (and the same plus mj_collision, which the collision metric needs every step).
+// efforts replayed), kinematic ones against mj_kinematics + mj_comPos + mj_jacSite per step.
 // Prints ms per evaluation, evaluations per second and the overhead ratio
 // (evaluation time / bare loop time - 1), all measured in this one run.
 //   bench_evaluate [evaluations per round (default 10)] [rounds (default 5)] [task]
@@ -28,11 +27,10 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // the bare loop: `steps` steps of the model from its initial state, as the evaluator starts
 // (not inlined, so that a profile shows it apart from main)
-[[gnu::noinline]] void bare_loop(const d2k::Design& d, mjData* data, long steps, const std::vector<std::vector<double>>* ctrl,
-               bool collide) {
+[[gnu::noinline]] void bare_loop(const d2k::Design& d, mjData* data, long steps, const std::vector<std::vector<double>>* ctrl) {
   const mjModel* m = d.model->get();
-  mj_resetData(m, data);
   if (m->nkey > 0) mj_resetDataKeyframe(m, data, 0);
+  else mj_resetData(m, data);
   if (d.task->dynamic) {
     for (long s = 0; s < steps; ++s) {
       if (ctrl) std::copy((*ctrl)[s].begin(), (*ctrl)[s].end(), data->ctrl);
@@ -45,7 +43,6 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
     mj_kinematics(m, data);
     mj_comPos(m, data);
     for (int site : d.tcp_site) mj_jacSite(m, data, jacp.data(), jacr.data(), site);
-    if (collide) mj_collision(m, data);
     // move a little so each step sees a new pose
     for (int i = 0; i < m->nq; ++i) data->qpos[i] += 1e-5;
   }
@@ -88,27 +85,25 @@ int main(int argc, char** argv) {
     // rounds of N evaluations and the bare loops of the same total step count; the fastest round
     // of each counts (the machine is shared)
     double eval_s = 1e300, bare_s = 1e300, replay_s = 1e300;
-    const bool second = task.dynamic || task.collisions.enabled;  // a second reference loop
     for (int r = 0; r < rounds; ++r) {
       Clock::time_point start = Clock::now();
       for (int i = 0; i < per_round; ++i) d2k::evaluate(design, ws);
       eval_s = std::min(eval_s, seconds_since(start) / per_round);
       start = Clock::now();
-      for (int i = 0; i < per_round; ++i) bare_loop(design, bare.get(), steps, nullptr, false);
+      for (int i = 0; i < per_round; ++i) bare_loop(design, bare.get(), steps, nullptr);
       bare_s = std::min(bare_s, seconds_since(start) / per_round);
-      if (second) {
+      if (task.dynamic) {
         start = Clock::now();
-        for (int i = 0; i < per_round; ++i) bare_loop(design, bare.get(), steps, task.dynamic ? &ctrl : nullptr, !task.dynamic);
+        for (int i = 0; i < per_round; ++i) bare_loop(design, bare.get(), steps, &ctrl);
         replay_s = std::min(replay_s, seconds_since(start) / per_round);
       }
     }
     std::printf("%-14s %-9s %7ld %11.3f %9.1f %11.3f %8.0f%%", name.c_str(), task.dynamic ? "dynamic" : "kinematic", steps,
                 1e3 * eval_s, 1 / eval_s, 1e3 * bare_s, 100 * (eval_s / bare_s - 1));
-    if (second) std::printf(" %11.3f %8.0f%%", 1e3 * replay_s, 100 * (eval_s / replay_s - 1));
+    if (task.dynamic) std::printf(" %11.3f %8.0f%%", 1e3 * replay_s, 100 * (eval_s / replay_s - 1));
     std::printf("\n");
   }
   std::printf("bare: mj_step with zero ctrl (dynamic), mj_kinematics + mj_comPos + mj_jacSite (kinematic);\n"
-              "bare2: mj_step with the evaluation's own efforts, so the same motion and contacts (dynamic),\n"
-              "       bare plus mj_collision per step, which the collision metric needs (kinematic)\n");
+              "bare2: mj_step with the evaluation's own efforts, so the same motion and contacts (dynamic)\n");
   return 0;
 }

@@ -248,13 +248,14 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   // contacts: four per colliding geom (floor, neighbours, mesh faces); rows: four per
   // contact (a pyramidal friction cone of condim 3) plus two per joint limit. The evaluator
   // fails a design that fills them rather than drop contacts.
-  const int nconmax = 20 + 4 * (colliding + static_cast<int>(opt.obstacles.size()));
+  const int nconmax = opt.kinematic_only ? 1 : 20 + 4 * (colliding + static_cast<int>(opt.obstacles.size()));
+  const int njmax = opt.kinematic_only ? 1 : 4 * nconmax + 2 * scalar_joints;
   XMLElement* size = child(root, "size");
   size->SetAttribute("nconmax", nconmax);
-  size->SetAttribute("njmax", 4 * nconmax + 2 * scalar_joints);
+  size->SetAttribute("njmax", njmax);
   // the Newton solver and RK4 need a few vectors of njmax or nv entries: a hundredfold margin
   // over the most measured (206 mjtNums for a 6-DOF arm carrying a payload)
-  if (opt.fitted_stack) size->SetAttribute("nstack", 20000 + 20 * (4 * nconmax + 2 * scalar_joints));
+  if (opt.fitted_stack) size->SetAttribute("nstack", 20000 + 20 * njmax);
   if (!opt.sensors) root->DeleteChild(sensors);
 
   // MuJoCo rejects empty sections in some versions: drop those the robot left empty

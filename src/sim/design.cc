@@ -109,6 +109,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   scene.textures = false;
   scene.sensors = false;
   scene.fitted_stack = true;
+  scene.kinematic_only = !d.task->dynamic;
   const std::string lean = to_mjcf(mech, scene);
   std::shared_ptr<const CompileResult> result =
       cache ? cache->get_or_compile(lean) : std::make_shared<const CompileResult>(compile_mjcf(lean));
@@ -162,16 +163,20 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
     if (carried) d.robot_body[id] = 1;
   }
   for (const auto& beam : mech.beams) {
+    const double length = (beam.b - beam.a).norm();
+    const double stiffness = beam.youngs_modulus * beam.second_moment;  // E I, N m^2
+    if (!(length > 0) || !(stiffness > 0)) continue;
     DesignBeam db_;
     db_.body = body_id[beam.body];
-    db_.a = beam.a;
-    db_.b = beam.b;
-    db_.stiffness = beam.youngs_modulus * beam.second_moment;
+    db_.axis = (beam.b - beam.a) / length;
+    db_.tip = beam.b;
     double beyond = 0;
     for (int c = 1; c < m->nbody; ++c)
       if (m->body_parentid[c] == db_.body) beyond += m->body_subtreemass[c];
-    db_.tip_load = kGravity * beyond;
-    db_.self_load = kGravity * beam.mass_per_length;
+    const double P = kGravity * beyond, w = kGravity * beam.mass_per_length;  // N at the tip, N/m along it
+    const double L2 = length * length, L3 = L2 * length;
+    db_.tip_deflection = (P * L3 / 3 + w * L3 * length / 8) / stiffness;
+    db_.tip_slope = (P * L2 / 2 + w * L3 / 6) / stiffness;
     d.beams.push_back(db_);
   }
   // joints between robot bodies along the tree: a body's depth counts the joints above it
@@ -188,6 +193,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
       d.body_distance[a][b] = depth[a] + depth[b] - 2 * depth[x];
     }
   }
+  d.counted_pairs = counted_geom_pairs(m, d.robot_body, d.body_distance, d.task->collisions);
   return d;
 }
 

@@ -55,12 +55,13 @@ class Simulation {
     for (const auto& dof : d.dofs) {
       if (dof.actuator < 0) continue;
       actuated_.push_back(dof.dof);
+      actuated_info_.push_back(&dof);
       actuated_qpos_.push_back(m_->jnt_qposadr[m_->dof_jntid[dof.dof]]);
       actuator_.push_back(dof.actuator);
     }
     const Eigen::Index na = static_cast<Eigen::Index>(actuated_.size());
     for (Eigen::VectorXd* v : {&pid_qdot_, &pid_q_, &pid_qd_, &pid_inertia_, &pid_bias_, &pid_peak_}) v->resize(na);
-    for (Eigen::Index i = 0; i < na; ++i) pid_peak_[i] = dof_info(actuated_[i]).peak;
+    for (Eigen::Index i = 0; i < na; ++i) pid_peak_[i] = actuated_info_[i]->peak;
     relative_paths_ = std::any_of(t_.paths.begin(), t_.paths.end(),
                                   [](const TaskPath& p) { return p.spec.frame == PathFrame::relative; });
     completion_.assign(t_.paths.size(), 0.0);
@@ -355,12 +356,6 @@ class Simulation {
     }
   }
 
-  const DesignDof& dof_info(int dof) const {
-    for (const auto& f : d_.dofs)
-      if (f.dof == dof) return f;
-    return d_.dofs.front();
-  }
-
   // the robot pushes with toolForce/toolTorque: the world pushes back on its tool body
   void apply_tool_forces() {
     mju_zero(data_->xfrc_applied, 6 * m_->nbody);
@@ -427,7 +422,7 @@ class Simulation {
     double peak_sat = 0, cont_sat = 0, power = 0;
     for (size_t i = 0; i < actuated_.size(); ++i) {
       const int dof = actuated_[i];
-      const DesignDof& f = dof_info(dof);
+      const DesignDof& f = *actuated_info_[i];
       const double need = dynamic ? pid_.saturation()[i] * f.peak : std::abs(effort_[dof]);
       if (f.peak > 0) peak_sat = std::max(peak_sat, need / f.peak);
       if (f.continuous > 0) cont_sat = std::max(cont_sat, need / f.continuous);
@@ -439,11 +434,8 @@ class Simulation {
     mt[int(MetricId::Energy)].add(power, dt);
     mt[int(MetricId::LinkDeflection)].add(deflection(), dt);
     if (t_.collisions.enabled) {
-      if (!dynamic) {
-        mj_collision(m_, data_);
-        check_room();
-      }
-      collision_steps_ += colliding();
+      colliding_now_ = dynamic ? colliding() : any_contact(m_, data_, d_.counted_pairs);
+      collision_steps_ += colliding_now_;
     }
     const bool at_limit = std::any_of(d_.dofs.begin(), d_.dofs.end(), [&](const DesignDof& f) {
       if (!f.limited) return false;
@@ -455,41 +447,29 @@ class Simulation {
     if (trace_) trace_row();
   }
 
-  // a contact the collision detector counts, at the current state
-  bool colliding() {
-    colliding_now_ = false;
+  // a contact the collision detector counts among the dynamic step's contacts
+  bool colliding() const {
     for (int c = 0; c < data_->ncon; ++c) {
       const mjContact& con = data_->contact[c];
-      const int b1 = m_->geom_bodyid[con.geom1], b2 = m_->geom_bodyid[con.geom2];
-      const bool r1 = d_.robot_body[b1], r2 = d_.robot_body[b2];
-      if (!r1 && !r2) continue;
-      if (r1 && r2) {
-        if (t_.collisions.check_self == 2) continue;
-        if (t_.collisions.check_self == 1 && d_.body_distance[b1][b2] <= 2) continue;
-      }
-      colliding_now_ = true;
-      return true;
+      if (counts_as_collision(d_.robot_body, d_.body_distance, t_.collisions.check_self, m_->geom_bodyid[con.geom1],
+                              m_->geom_bodyid[con.geom2]))
+        return true;
     }
     return false;
   }
 
   // tool deflection from the links bending as cantilevers: sum of tip deflections plus each
   // tip slope times the distance on to the farthest tool
-  double deflection() {
+  double deflection() const {
     double total = 0;
     for (const auto& beam : d_.beams) {
-      const Pose bp = body_pose(data_, beam.body);
-      const Eigen::Vector3d a = bp * beam.a, b = bp * beam.b;
-      const double length = (b - a).norm();
-      if (length <= 0 || beam.stiffness <= 0) continue;
-      const double transverse = ((b - a) / length).cross(Eigen::Vector3d::UnitZ()).norm();
-      const double P = beam.tip_load * transverse, w = beam.self_load * transverse;
-      const double L2 = length * length, L3 = L2 * length;
-      const double tip = (P * L3 / 3 + w * L3 * length / 8) / beam.stiffness;
-      const double slope = (P * L2 / 2 + w * L3 / 6) / beam.stiffness;
-      double reach = 0;
-      for (int site : d_.tcp_site) reach = std::max(reach, (Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site) - b).norm());
-      total += tip + slope * reach;
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat + 9 * beam.body);
+      const Eigen::Vector3d u = R * beam.axis;
+      const Eigen::Vector3d tip = R * beam.tip + Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * beam.body);
+      double reach2 = 0;
+      for (int site : d_.tcp_site)
+        reach2 = std::max(reach2, (Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site) - tip).squaredNorm());
+      total += std::sqrt(u.x() * u.x() + u.y() * u.y()) * (beam.tip_deflection + beam.tip_slope * std::sqrt(reach2));
     }
     return total;
   }
@@ -584,6 +564,7 @@ class Simulation {
   std::vector<PathFollower> followers_;
   std::vector<const TaskPath*> paths_;
   std::vector<int> actuated_;       // dofs with an actuator
+  std::vector<const DesignDof*> actuated_info_;  // their ratings
   std::vector<int> actuated_qpos_;  // their qpos addresses
   std::vector<int> actuator_;       // their MuJoCo actuators
   // the joint controller's inputs per actuated dof, reused every step

@@ -153,28 +153,40 @@ TEST(EvaluateFaults, AMujocoErrorFailsTheEvaluationAndTheWorkspaceRecovers) {
   expect_workspace_still_works(ws);
 }
 
-TEST(EvaluateFaults, FullContactBuffersFailTheEvaluation) {
+TEST(EvaluateFaults, FullContactBuffersFailADynamicEvaluation) {
   // five contacts at the zero pose (tool in plate and floor), room for one
-  for (bool dynamic : {false, true}) {
-    Design d = folded_design(0.6, 0);
-    Task t = *d.task;
-    t.dynamic = dynamic;
-    d = test::with_size(test::prepare(t, d.config), "nconmax", "1");
-    ASSERT_TRUE(d.model) << d.error;
-    const Evaluation e = test::run(d);
-    expect_failed(e);
-    EXPECT_TRUE(starts_with(e.reason, "MuJoCo ran out of contact or constraint room: contactfull x")) << e.reason;
-  }
-  // room for the five contacts but not for their constraint rows (four each, pyramidal cones)
   Design d = folded_design(0.6, 0);
   Task t = *d.task;
   t.dynamic = true;
+  d = test::with_size(test::prepare(t, d.config), "nconmax", "1");
+  ASSERT_TRUE(d.model) << d.error;
+  const Evaluation full = test::run(d);
+  expect_failed(full);
+  EXPECT_TRUE(starts_with(full.reason, "MuJoCo ran out of contact or constraint room: contactfull x")) << full.reason;
+  // room for the five contacts but not for their constraint rows (four each, pyramidal cones)
+  d = folded_design(0.6, 0);
   d = test::with_size(test::prepare(t, d.config), "njmax", "8");
   ASSERT_TRUE(d.model) << d.error;
   const Evaluation e = test::run(d);
   expect_failed(e);
   EXPECT_TRUE(starts_with(e.reason, "MuJoCo ran out of contact or constraint room: cnstrfull x")) << e.reason;
   EXPECT_EQ(e.steps, 0);
+}
+
+TEST(EvaluateFaults, AKinematicEvaluationNeedsNoContactRoom) {
+  // the same five contacts, kinematic: the collision check tests pairs without collecting
+  // contacts, so its model has room for one and counts what a roomy model counts
+  const Design d = folded_design(0.6, 0);
+  ASSERT_FALSE(d.task->dynamic);
+  ASSERT_EQ(d.model->get()->nconmax, 1);
+  const Design roomy = test::with_size(d, "nconmax", "100");
+  ASSERT_EQ(roomy.model->get()->nconmax, 100);
+  const Evaluation tight = test::run(d), wide = test::run(roomy);
+  ASSERT_TRUE(tight.ok()) << tight.reason;
+  ASSERT_TRUE(wide.ok()) << wide.reason;
+  EXPECT_GT(metric(tight, MetricId::Collision), 0);
+  EXPECT_EQ(metric(tight, MetricId::Collision), metric(wide, MetricId::Collision));
+  EXPECT_EQ(tight.steps, wide.steps);
 }
 
 TEST(EvaluateFaults, ADesignMujocoRejectsIsAFailedEvaluation) {

@@ -62,6 +62,10 @@ struct MjcfOptions {
   // buffer of that size per design costs page faults and memory. MuJoCo 3.x has no nstack,
   // so only the evaluator's models (never exported ones) set it.
   bool fitted_stack = false;
+  // the model only ever moves kinematically (the evaluator's models of kinematic tasks): no
+  // contact or constraint is solved, so <size> leaves them almost no room. MuJoCo clears that
+  // room at every reset, and its njmax x njmax matrix alone is 2.5 MB for an arm.
+  bool kinematic_only = false;
 };
 
 // the MJCF document for this mechanism: bodies with explicit inertials, joints with explicit

@@ -12,6 +12,7 @@
 #include "d2k/model/components.h"
 #include "d2k/model/configuration.h"
 #include "d2k/model/mechanism.h"
+#include "d2k/sim/contact_pairs.h"
 #include "d2k/sim/task.h"
 
 namespace d2k {
@@ -28,13 +29,15 @@ struct DesignDof {
   bool is_base = false;         // belongs to the base module
 };
 
-// a beam for the deflection metric: body, ends in its frame, and the load at its tip
+// a link bending as a cantilever under gravity for the deflection metric. The load's part
+// across a beam of world direction u is |u x z| of it, so the tip deflects by
+// |u x z| tip_deflection and turns by |u x z| tip_slope.
 struct DesignBeam {
-  int body = 0;  // MuJoCo body
-  Eigen::Vector3d a, b;  // m, body frame
-  double stiffness = 0;  // E I, N m^2
-  double tip_load = 0;   // N, weight of everything beyond the body
-  double self_load = 0;  // N/m, the beam's own weight per length
+  int body = 0;          // MuJoCo body
+  Eigen::Vector3d axis;  // unit, body frame: from the fixed end to the tip
+  Eigen::Vector3d tip;   // m, body frame
+  double tip_deflection = 0;  // m when horizontal: P L^3 / 3EI + w L^4 / 8EI
+  double tip_slope = 0;       // rad when horizontal: P L^2 / 2EI + w L^3 / 6EI
 };
 
 struct Design {
@@ -51,6 +54,7 @@ struct Design {
   int base_body = 0;  // MuJoCo body of the base link (the base module's last body; 0, the world, if it has none)
   std::vector<DesignBeam> beams;
   std::vector<std::vector<int>> body_distance;  // joints between two robot bodies (self-collision mode 1)
+  CountedPairs counted_pairs;                   // the geom pairs the task's collisionDetector counts
   double robot_mass = 0;                        // kg, without payloads
 };
 

@@ -1,0 +1,62 @@
+// The geom pairs whose contact the task's collisionDetector counts, and a test of them.
+// A kinematic evaluation only needs to know whether any counted pair touches, not the
+// contacts themselves: testing the counted pairs with MuJoCo's own narrow phase, stopping at
+// the first contact, gives mj_collision's answer at a fraction of its cost (its broad phase
+// over every body is most of a kinematic step's time).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+namespace d2k {
+
+struct TaskCollisions;
+
+// one pair as MuJoCo's mj_collideGeoms orders it (geom_type[g1] <= geom_type[g2])
+struct GeomPair {
+  int g1 = 0, g2 = 0;
+  mjtNum margin = 0;    // contact margin of the pair
+  mjtNum reach = 0;     // bounding-sphere radii plus margin; 0: no sphere test (a plane)
+  mjfCollision collide = nullptr;
+};
+
+// the geoms of one body in the pairs, within a sphere fixed in the body; each world geom is a
+// group of its own (a plane has no sphere)
+struct ContactGroup {
+  int body = 0;
+  int plane = -1;          // the world plane geom this group is, or -1
+  mjtNum centre[3] = {0, 0, 0};  // m, body frame
+  mjtNum radius = 0;       // m, with the largest geom margin
+};
+
+// the geom pairs between two groups, pairs[begin, end)
+struct GroupPair {
+  int group1 = 0, group2 = 0;
+  int begin = 0, end = 0;
+};
+
+struct CountedPairs {
+  std::vector<ContactGroup> groups;
+  std::vector<GroupPair> group_pairs;
+  std::vector<GeomPair> pairs;  // by group pair
+};
+
+// whether a contact between two bodies counts as a collision: one of them belongs to the
+// robot (or what it carries), and self-collisions count as checkSelfCollisions says
+// (0 all, 1 not between bodies one or two joints apart, 2 none)
+bool counts_as_collision(const std::vector<int>& robot_body, const std::vector<std::vector<int>>& body_distance,
+                         int check_self, int b1, int b2);
+
+// every geom pair mj_collision could report a contact for (same filters: contype and
+// conaffinity, weld bodies and their parents, <exclude>, a collision function for the types)
+// that counts as a collision, grouped by body
+CountedPairs counted_geom_pairs(const mjModel* m, const std::vector<int>& robot_body,
+                                const std::vector<std::vector<int>>& body_distance, const TaskCollisions& c);
+
+// true when one of the pairs is in contact at d's geom poses (after mj_kinematics); the
+// same answer as mj_collision followed by a scan of its contacts for counted ones. Groups
+// whose spheres are apart skip their geom pairs.
+bool any_contact(const mjModel* m, const mjData* d, const CountedPairs& pairs);
+
+}  // namespace d2k

@@ -1,0 +1,179 @@
+// MuJoCo 2.2.2's collision filters (engine_collision_driver.c: mj_collision, mj_collideGeoms,
+// mj_contactFilter) applied once per design instead of every step.
+#include "d2k/sim/contact_pairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "d2k/sim/task.h"
+
+namespace d2k {
+namespace {
+
+bool excluded(const mjModel* m, int b1, int b2) {
+  const int signature = ((b1 + 1) << 16) + (b2 + 1);  // b1 < b2, as MuJoCo signs body pairs
+  for (int i = 0; i < m->nexclude; ++i)
+    if (m->exclude_signature[i] == signature) return true;
+  return false;
+}
+
+// mj_contactFilter: false when MuJoCo discards the pair before its narrow phase
+bool mujoco_tests(const mjModel* m, int g1, int g2) {
+  if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) && !(m->geom_contype[g2] & m->geom_conaffinity[g1])) return false;
+  const int w1 = m->body_weldid[m->geom_bodyid[g1]], w2 = m->body_weldid[m->geom_bodyid[g2]];
+  if (w1 == w2) return false;
+  const int p1 = m->body_weldid[m->body_parentid[w1]], p2 = m->body_weldid[m->body_parentid[w2]];
+  const bool filter_parent = !(m->opt.disableflags & mjDSBL_FILTERPARENT) && w1 && w2;
+  return !(filter_parent && (w1 == p2 || w2 == p1));
+}
+
+}  // namespace
+
+bool counts_as_collision(const std::vector<int>& robot_body, const std::vector<std::vector<int>>& body_distance,
+                         int check_self, int b1, int b2) {
+  const bool r1 = robot_body[b1], r2 = robot_body[b2];
+  if (!r1 && !r2) return false;
+  if (r1 && r2) {
+    if (check_self == 2) return false;
+    if (check_self == 1 && body_distance[b1][b2] <= 2) return false;
+  }
+  return true;
+}
+
+CountedPairs counted_geom_pairs(const mjModel* m, const std::vector<int>& robot_body,
+                                const std::vector<std::vector<int>>& body_distance, const TaskCollisions& c) {
+  CountedPairs out;
+  if (!c.enabled || (m->opt.disableflags & (mjDSBL_CONSTRAINT | mjDSBL_CONTACT))) return out;
+  // every pair, with the group of each geom: its body, or itself in the world
+  std::vector<std::pair<std::pair<int, int>, GeomPair>> found;
+  auto group_key = [&](int g) { return m->geom_bodyid[g] == 0 ? -1 - g : m->geom_bodyid[g]; };
+  for (int g1 = 0; g1 < m->ngeom; ++g1) {
+    for (int g2 = g1 + 1; g2 < m->ngeom; ++g2) {
+      int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
+      if (b1 == b2) continue;
+      if (b1 > b2) std::swap(b1, b2);
+      if (!counts_as_collision(robot_body, body_distance, c.check_self, b1, b2)) continue;
+      if (excluded(m, b1, b2) || !mujoco_tests(m, g1, g2)) continue;
+      GeomPair p;
+      p.g1 = g1;
+      p.g2 = g2;
+      if (m->geom_type[p.g1] > m->geom_type[p.g2]) std::swap(p.g1, p.g2);
+      p.collide = mjCOLLISIONFUNC[m->geom_type[p.g1]][m->geom_type[p.g2]];
+      if (!p.collide) continue;
+      p.margin = (m->opt.enableflags & mjENBL_OVERRIDE) ? m->opt.o_margin
+                                                         : std::max(m->geom_margin[p.g1], m->geom_margin[p.g2]);
+      const mjtNum r1 = m->geom_rbound[p.g1], r2 = m->geom_rbound[p.g2];
+      p.reach = r1 > 0 && r2 > 0 ? r1 + r2 + p.margin : 0;
+      const int k1 = group_key(g1), k2 = group_key(g2);
+      found.push_back({{std::min(k1, k2), std::max(k1, k2)}, p});
+    }
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  // groups: a sphere around the group's geoms in the pairs (none for a plane or a geom without bounds)
+  std::vector<int> keys;
+  for (const auto& f : found) keys.insert(keys.end(), {f.first.first, f.first.second});
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  for (int key : keys) {
+    ContactGroup gr;
+    std::vector<int> geoms;
+    if (key < 0) {
+      geoms.push_back(-1 - key);
+      if (m->geom_type[geoms[0]] == mjGEOM_PLANE) gr.plane = geoms[0];
+    } else {
+      gr.body = key;
+      for (const auto& f : found)
+        for (int g : {f.second.g1, f.second.g2})
+          if (m->geom_bodyid[g] == key) geoms.push_back(g);
+    }
+    mjtNum lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int g : geoms)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], m->geom_pos[3 * g + k]);
+        hi[k] = std::max(hi[k], m->geom_pos[3 * g + k]);
+      }
+    for (int k = 0; k < 3; ++k) gr.centre[k] = (lo[k] + hi[k]) / 2;
+    for (int g : geoms) {
+      const mjtNum* x = m->geom_pos + 3 * g;
+      const mjtNum dx = x[0] - gr.centre[0], dy = x[1] - gr.centre[1], dz = x[2] - gr.centre[2];
+      const mjtNum bound = m->geom_rbound[g] > 0 ? m->geom_rbound[g] : INFINITY;
+      gr.radius = std::max(gr.radius, std::sqrt(dx * dx + dy * dy + dz * dz) + bound + m->geom_margin[g]);
+    }
+    // rounding must not make the group's sphere smaller than its geoms' spheres
+    gr.radius = gr.radius * (1 + 1e-9) + 1e-12;
+    out.groups.push_back(gr);
+  }
+  auto group_of = [&](int key) { return static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin()); };
+  for (size_t i = 0; i < found.size(); ++i) {
+    if (i == 0 || found[i].first != found[i - 1].first) {
+      GroupPair gp;
+      gp.group1 = group_of(found[i].first.first);
+      gp.group2 = group_of(found[i].first.second);
+      gp.begin = gp.end = static_cast<int>(i);
+      out.group_pairs.push_back(gp);
+    }
+    out.pairs.push_back(found[i].second);
+    out.group_pairs.back().end = static_cast<int>(i + 1);
+  }
+  return out;
+}
+
+namespace {
+
+void world_centre(const mjData* d, const ContactGroup& g, mjtNum* out) {
+  const mjtNum* x = d->xpos + 3 * g.body;
+  const mjtNum* R = d->xmat + 9 * g.body;
+  for (int k = 0; k < 3; ++k) out[k] = x[k] + R[3 * k] * g.centre[0] + R[3 * k + 1] * g.centre[1] + R[3 * k + 2] * g.centre[2];
+}
+
+// the two groups' spheres are apart, or a sphere is above a plane by more than its radius
+bool groups_apart(const mjData* d, const ContactGroup& a, const ContactGroup& b) {
+  if (a.plane >= 0 && b.plane >= 0) return false;
+  if (a.plane >= 0 || b.plane >= 0) {
+    const ContactGroup& plane = a.plane >= 0 ? a : b;
+    const ContactGroup& other = a.plane >= 0 ? b : a;
+    if (!std::isfinite(other.radius)) return false;
+    mjtNum c[3];
+    world_centre(d, other, c);
+    const mjtNum* p = d->geom_xpos + 3 * plane.plane;
+    const mjtNum* z = d->geom_xmat + 9 * plane.plane;
+    const mjtNum height = (c[0] - p[0]) * z[2] + (c[1] - p[1]) * z[5] + (c[2] - p[2]) * z[8];
+    return height > other.radius;
+  }
+  const mjtNum reach = a.radius + b.radius;
+  if (!std::isfinite(reach)) return false;
+  mjtNum ca[3], cb[3];
+  world_centre(d, a, ca);
+  world_centre(d, b, cb);
+  const mjtNum dx = ca[0] - cb[0], dy = ca[1] - cb[1], dz = ca[2] - cb[2];
+  return dx * dx + dy * dy + dz * dz > reach * reach;
+}
+
+}  // namespace
+
+bool any_contact(const mjModel* m, const mjData* d, const CountedPairs& counted) {
+  mjContact con[mjMAXCONPAIR];
+  for (const GroupPair& gp : counted.group_pairs) {
+    if (groups_apart(d, counted.groups[gp.group1], counted.groups[gp.group2])) continue;
+    for (int i = gp.begin; i < gp.end; ++i) {
+      const GeomPair& p = counted.pairs[i];
+      const mjtNum* x1 = d->geom_xpos + 3 * p.g1;
+      const mjtNum* x2 = d->geom_xpos + 3 * p.g2;
+      if (p.reach > 0) {
+        const mjtNum dx = x1[0] - x2[0], dy = x1[1] - x2[1], dz = x1[2] - x2[2];
+        if (dx * dx + dy * dy + dz * dz > p.reach * p.reach) continue;
+      } else if (m->geom_type[p.g1] == mjGEOM_PLANE && m->geom_rbound[p.g2] > 0) {
+        // a plane against a bounded geom: the geom's centre above the plane by more than its reach
+        const mjtNum* z = d->geom_xmat + 9 * p.g1;
+        const mjtNum height = (x2[0] - x1[0]) * z[2] + (x2[1] - x1[1]) * z[5] + (x2[2] - x1[2]) * z[8];
+        if (height > p.margin + m->geom_rbound[p.g2]) continue;
+      }
+      if (p.collide(m, d, con, p.g1, p.g2, p.margin) > 0) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace d2k

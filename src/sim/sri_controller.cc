@@ -15,6 +15,9 @@ constexpr double kRankTol = 1e-9;
 // many sweeps (convergence is quadratic: from the identity a 6x6 takes about six)
 constexpr double kOrthoTol = 1e-12;
 constexpr int kMaxSweeps = 60;
+// the pseudo-inverse through Js Js^T needs sigma_m^2 / sigma_1^2 at least this (rounding error
+// grows with its inverse; below it the SVD takes over)
+constexpr double kFastMinConditioning = 1e-4;
 
 bool non_negative(double x) { return std::isfinite(x) && x >= 0; }
 
@@ -122,56 +125,56 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   result_.status = SriStatus::Ok;
   if (active == 0 || m == 0) return result_;
 
-  // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
-  decompose();
-  const auto& sigma = sigma_;
-  const double s1 = sigma(0);
-  if (!(s1 > 0)) return result_;
-
-  // rank r: singular values below kRankTol sigma1 are directions no DOF moves (out-of-plane
-  // rows of a planar robot, an exact singularity) and take no part in w or the inverse
-  Eigen::Index r = 0;
-  while (r < sigma.size() && sigma(r) > kRankTol * s1) ++r;
-  // a different task (rows) or rank is a different manipulability: forget the reference
-  if (m != last_rows_ || r != last_rank_) {
-    w_ref_ = 0;
-    last_rows_ = m;
-    last_rank_ = r;
-  }
-
-  // manipulability w = prod of the r leading singular values (= sqrt(det(Js Js^T)) when r = m)
-  double w = 1;
-  for (Eigen::Index i = 0; i < r; ++i) w *= sigma(i);
-  w_ref_ = std::max(w_ref_, w);
-  const double rho = w / w_ref_;
-
-  // damping: by the manipulability ratio (tutorial's mu), and by the conditioning so that
-  // the inverse stays bounded even at a first step taken next to a singularity
-  const double mu = params_.mu;
-  const double l0 = params_.lambda0;
-  const double lam_ratio = rho < mu ? l0 * s1 * s1 * (1 - rho / mu) * (1 - rho / mu) : 0.0;
-  const double t = (sigma(r - 1) / s1) * (sigma(r - 1) / s1);
-  const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
-  const double lam = std::max(lam_ratio, lam_cond);
-
-  // gains sigma / (sigma^2 + lambda) up to the rank, zero beyond
-  gain_.setZero(sigma.size());
-  for (Eigen::Index i = 0; i < r; ++i) gain_(i) = sigma(i) / (sigma(i) * sigma(i) + lam);
-
-  // task part in weighted coordinates: y = V diag(gain) U^T xdot
-  tmp_k_.noalias() = u_.transpose() * xdot;
-  tmp_k_.array() *= gain_.array();
-  y_.noalias() = v_ * tmp_k_;
-
-  // null-space joint-limit avoidance: y -= k (I - V_r V_r^T) S grad H
+  // null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space of Js)
+  bool avoid = false;
   if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
     grad_.resize(n);
     joint_limit_gradient(q, joints_, grad_);
     for (Eigen::Index j = 0; j < n; ++j) {
       if (scale_(j) == 0) grad_(j) = 0;
     }
-    if (grad_.norm() > params_.ignore_limit_thresh) {
-      grad_.array() *= scale_.array();
+    avoid = grad_.norm() > params_.ignore_limit_thresh;
+    if (avoid) grad_.array() *= scale_.array();
+  }
+
+  double w = 0, lam = 0;
+  Eigen::Index r = 0;
+  if (!solve_well_conditioned(xdot, avoid, w, r)) {
+    // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
+    decompose();
+    const auto& sigma = sigma_;
+    const double s1 = sigma(0);
+    if (!(s1 > 0)) return result_;
+
+    // rank r: singular values below kRankTol sigma1 are directions no DOF moves (out-of-plane
+    // rows of a planar robot, an exact singularity) and take no part in w or the inverse
+    while (r < sigma.size() && sigma(r) > kRankTol * s1) ++r;
+
+    // manipulability w = prod of the r leading singular values (= sqrt(det(Js Js^T)) when r = m)
+    w = 1;
+    for (Eigen::Index i = 0; i < r; ++i) w *= sigma(i);
+    const double rho = w / reference_manipulability(m, r, w);
+
+    // damping: by the manipulability ratio (tutorial's mu), and by the conditioning so that
+    // the inverse stays bounded even at a first step taken next to a singularity
+    const double mu = params_.mu;
+    const double l0 = params_.lambda0;
+    const double lam_ratio = rho < mu ? l0 * s1 * s1 * (1 - rho / mu) * (1 - rho / mu) : 0.0;
+    const double t = (sigma(r - 1) / s1) * (sigma(r - 1) / s1);
+    const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
+    lam = std::max(lam_ratio, lam_cond);
+
+    // gains sigma / (sigma^2 + lambda) up to the rank, zero beyond
+    gain_.setZero(sigma.size());
+    for (Eigen::Index i = 0; i < r; ++i) gain_(i) = sigma(i) / (sigma(i) * sigma(i) + lam);
+
+    // task part in weighted coordinates: y = V diag(gain) U^T xdot
+    tmp_k_.noalias() = u_.transpose() * xdot;
+    tmp_k_.array() *= gain_.array();
+    y_.noalias() = v_ * tmp_k_;
+
+    // P = I - V_r V_r^T
+    if (avoid) {
       const auto vr = v_.leftCols(r);
       tmp_k_.head(r).noalias() = vr.transpose() * grad_;
       grad_.noalias() -= vr * tmp_k_.head(r);
@@ -198,33 +201,107 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   return result_;
 }
 
+double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w) {
+  // a different task (rows) or rank is a different manipulability: forget the reference
+  if (rows != last_rows_ || rank != last_rank_) {
+    w_ref_ = 0;
+    last_rows_ = rows;
+    last_rank_ = rank;
+  }
+  w_ref_ = std::max(w_ref_, w);
+  return w_ref_;
+}
+
+bool SriController::solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w,
+                                           Eigen::Index& r) {
+  const Eigen::Index m = js_.rows(), n = js_.cols();
+  if (m > n || m > kFastMaxRows) return false;
+  gram_.noalias() = js_.lazyProduct(js_.transpose());
+  // sigma_m^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
+  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is m
+  const double c = std::max(params_.lambda0, kFastMinConditioning);
+  shifted_ = gram_;
+  shifted_.diagonal().array() -= c * gram_.cwiseAbs().rowwise().sum().maxCoeff();
+  if (shifted_llt_.compute(shifted_).info() != Eigen::Success) return false;
+  if (llt_.compute(gram_).info() != Eigen::Success) return false;
+  // w = sqrt(det G) = prod of L's diagonal
+  double wm = 1;
+  for (Eigen::Index i = 0; i < m; ++i) wm *= llt_.matrixLLT()(i, i);
+  // damping by the manipulability ratio needs sigma_1: left to the SVD
+  const double w_ref = (m != last_rows_ || m != last_rank_) ? wm : std::max(w_ref_, wm);
+  if (wm / w_ref < params_.mu) return false;
+  reference_manipulability(m, m, wm);
+  w = wm;
+  r = m;
+  // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
+  small_ = xdot;
+  llt_.solveInPlace(small_);
+  y_.noalias() = js_.transpose() * small_;
+  if (avoid) {
+    small_.noalias() = js_ * grad_;
+    llt_.solveInPlace(small_);
+    grad_.noalias() -= js_.transpose() * small_;
+    y_.noalias() -= params_.gradient_step_size * grad_;
+  }
+  return true;
+}
+
 void SriController::decompose() {
   const Eigen::Index m = js_.rows(), n = js_.cols();
   // Hestenes: rotate pairs of columns of G = Js^T W until all are orthogonal; then
   // Js = W diag(|g_i|) (g_i / |g_i|)^T. The Jacobian moves little per step, so starting from the
-  // last W one or two sweeps finish it (from the identity it takes about six).
+  // last W a few sweeps finish it (from the identity it takes about six). Columns are
+  // contiguous and their squared norms are kept up to date while rotating, so a pair that is
+  // already orthogonal costs one dot product.
   if (w_.rows() != m) w_.setIdentity(m, m);
   g_.noalias() = js_.transpose() * w_;
-  auto rotate = [](Eigen::MatrixXd& x, Eigen::Index i, Eigen::Index j, double c, double s) {
-    for (Eigen::Index r = 0; r < x.rows(); ++r) {
-      const double p = x(r, i), q = x(r, j);
-      x(r, i) = c * p - s * q;
-      x(r, j) = s * p + c * q;
-    }
-  };
+  norm2_.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) norm2_(i) = g_.col(i).squaredNorm();
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool rotated = false;
     for (Eigen::Index i = 0; i + 1 < m; ++i) {
+      double* gi = g_.col(i).data();
       for (Eigen::Index j = i + 1; j < m; ++j) {
-        const double a = g_.col(i).squaredNorm(), b = g_.col(j).squaredNorm(), c = g_.col(i).dot(g_.col(j));
-        if (!(std::abs(c) > kOrthoTol * std::sqrt(a * b))) continue;
+        double* gj = g_.col(j).data();
+        double c = 0;
+        for (Eigen::Index r = 0; r < n; ++r) c += gi[r] * gj[r];
+        const double a = norm2_(i), b = norm2_(j);
+        // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
+        if (!(c * c > kOrthoTol * kOrthoTol * a * b)) continue;
         rotated = true;
-        // the smaller root t of t^2 + 2 zeta t - 1 = 0 zeroes the pair's inner product
-        const double zeta = (b - a) / (2 * c);
-        const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
-        const double cs = 1 / std::sqrt(1 + t * t);
-        rotate(g_, i, j, cs, cs * t);
-        rotate(w_, i, j, cs, cs * t);
+        // the smaller root t of t^2 + 2 zeta t - 1 = 0, zeta = (b - a) / 2c, zeroes the pair's
+        // inner product. Warm-started rotations are small: there t = t0 (1 - t0^2), t0 = c / (b - a),
+        // and cos = 1 - t^2/2 + 3t^4/8 are exact to rounding, and save the square roots.
+        double t, cs;
+        const double d = b - a;
+        if (std::abs(d) > 1e4 * std::abs(c)) {
+          const double t0 = c / d;
+          t = t0 * (1 - t0 * t0);
+          const double t2 = t * t;
+          cs = 1 - t2 * (0.5 - 0.375 * t2);
+        } else {
+          const double zeta = d / (2 * c);
+          t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+          cs = 1 / std::sqrt(1 + t * t);
+        }
+        const double sn = cs * t;
+        double na = 0, nb = 0;
+        for (Eigen::Index r = 0; r < n; ++r) {
+          const double p = gi[r], q = gj[r];
+          gi[r] = cs * p - sn * q;
+          gj[r] = sn * p + cs * q;
+          na += gi[r] * gi[r];
+          nb += gj[r] * gj[r];
+        }
+        norm2_(i) = na;
+        norm2_(j) = nb;
+        double* wi = w_.col(i).data();
+        double* wj = w_.col(j).data();
+        for (Eigen::Index r = 0; r < m; ++r) {
+          const double p = wi[r], q = wj[r];
+          wi[r] = cs * p - sn * q;
+          wj[r] = sn * p + cs * q;
+        }
       }
     }
     if (!rotated) break;
@@ -233,15 +310,14 @@ void SriController::decompose() {
   order_.resize(static_cast<std::size_t>(m));
   for (Eigen::Index i = 0; i < m; ++i) order_[static_cast<std::size_t>(i)] = i;
   std::sort(order_.begin(), order_.end(), [&](Eigen::Index x, Eigen::Index y) {
-    const double nx = g_.col(x).squaredNorm(), ny = g_.col(y).squaredNorm();
-    return nx > ny || (nx == ny && x < y);
+    return norm2_(x) > norm2_(y) || (norm2_(x) == norm2_(y) && x < y);
   });
   sigma_.resize(k);
   u_.resize(m, k);
   v_.resize(n, k);
   for (Eigen::Index i = 0; i < k; ++i) {
     const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-    sigma_(i) = g_.col(c).norm();
+    sigma_(i) = std::sqrt(norm2_(c));
     u_.col(i) = w_.col(c);
     if (sigma_(i) > 0) v_.col(i) = g_.col(c) / sigma_(i);
     else v_.col(i).setZero();

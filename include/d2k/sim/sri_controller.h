@@ -94,6 +94,13 @@ class SriController {
   // js_ = u_ diag(sigma_) v_^T (thin, decreasing) by one-sided Jacobi rotations of the columns
   // of js_^T w_, w_ warm-started from the previous call (docs/controllers.md)
   void decompose();
+  // the pseudo-inverse solution through the Cholesky factor of Js Js^T, where that is exact and
+  // needs no damping: at least as many DOFs as rows and Js certainly well conditioned
+  // (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
+  // the SVD has to decide, with no state changed
+  bool solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w, Eigen::Index& r);
+  // w_ref after taking in w (forgotten first when the rows or the rank changed)
+  double reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w);
 
   SriParams params_;
   SriJoints joints_;
@@ -112,6 +119,15 @@ class SriController {
   Eigen::VectorXd sigma_;     // k: singular values, decreasing
   Eigen::MatrixXd w_;         // m x m orthogonal: the rotations so far (the left singular vectors)
   Eigen::MatrixXd g_;         // n x m: js_^T w_, its columns made orthogonal
+  Eigen::VectorXd norm2_;     // m: squared norms of the columns of g_
+  // the well-conditioned path's m x m matrices, m <= 6 (one end effector): no heap, and
+  // Eigen's small-matrix code
+  static constexpr int kFastMaxRows = 6;
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFastMaxRows, kFastMaxRows>;
+  SmallMatrix gram_;     // Js Js^T
+  SmallMatrix shifted_;  // Js Js^T - c |Js Js^T|_inf I
+  Eigen::LLT<SmallMatrix> llt_, shifted_llt_;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFastMaxRows, 1> small_;  // m
   std::vector<Eigen::Index> order_;  // columns of g_ by decreasing norm
   Eigen::VectorXd gain_;      // min(m, n): sigma_i / (sigma_i^2 + lambda)
   Eigen::VectorXd tmp_m_;     // m

@@ -14,6 +14,10 @@ foreach(area io model mjcf sim synth cli report)
       D2K_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       D2K_BINARY="$<TARGET_FILE:d2k>")
     add_dependencies(test_${area} d2k)
+    # sim/allocation_test.cc counts the library's malloc calls
+    if(area STREQUAL "sim")
+      target_link_options(test_sim PRIVATE -Wl,--wrap=malloc)
+    endif()
     gtest_discover_tests(test_${area} PROPERTIES ENVIRONMENT "${D2K_TEST_ENV}" DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()

@@ -128,13 +128,16 @@ TEST(KillAndResume, ResumedRunsEndWithTheUninterruptedRunsFiles) {
   const fs::path base = fs::temp_directory_path() / ("d2k_kill_" + std::to_string(::getpid()));
   fs::remove_all(base);
   const fs::path whole = base / "whole";
+  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(finish(start(run_args(whole.string())), whole, std::nullopt), 0);
+  const double run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // kill moments spread over the run: creating the initial population, evaluating it, the
-  // steady loop; each a random time into a batch
+  // steady loop; each a random time into a batch (16 evaluations), scaled by this machine's
+  // speed so that the kill comes before the end of the run: at least 20 evaluations remain
   std::mt19937 gen(20261214);
   std::uniform_int_distribution<int> evaluations(-1, kBudget - 20);
-  std::uniform_real_distribution<double> delay(0, 0.4);
+  std::uniform_real_distribution<double> delay(0, 0.8 * 16 * run_seconds / kBudget);
   for (int trial = 0; trial < 4; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     const fs::path dir = base / ("trial" + std::to_string(trial));

@@ -215,56 +215,74 @@ double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index r
 bool SriController::solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w,
                                            Eigen::Index& r) {
   const Eigen::Index m = js_.rows(), n = js_.cols();
-  if (m > n || m > kFastMaxRows) return false;
-  gram_.noalias() = js_.lazyProduct(js_.transpose());
-  // sigma_m^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
-  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is m
+  // the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
+  // G = Js^T Js (n x n); either has the squared singular values of Js
+  const bool wide = m <= n;
+  const Eigen::Index k = wide ? m : n;
+  if (k > kFastMaxRows) return false;
+  if (wide) gram_.noalias() = js_.lazyProduct(js_.transpose());
+  else gram_.noalias() = js_.transpose().lazyProduct(js_);
+  // sigma_k^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
+  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is k
   const double c = std::max(params_.lambda0, kFastMinConditioning);
   shifted_ = gram_;
   shifted_.diagonal().array() -= c * gram_.cwiseAbs().rowwise().sum().maxCoeff();
   if (shifted_llt_.compute(shifted_).info() != Eigen::Success) return false;
   if (llt_.compute(gram_).info() != Eigen::Success) return false;
   // w = sqrt(det G) = prod of L's diagonal
-  double wm = 1;
-  for (Eigen::Index i = 0; i < m; ++i) wm *= llt_.matrixLLT()(i, i);
+  double wk = 1;
+  for (Eigen::Index i = 0; i < k; ++i) wk *= llt_.matrixLLT()(i, i);
   // damping by the manipulability ratio needs sigma_1: left to the SVD
-  const double w_ref = (m != last_rows_ || m != last_rank_) ? wm : std::max(w_ref_, wm);
-  if (wm / w_ref < params_.mu) return false;
-  reference_manipulability(m, m, wm);
-  w = wm;
-  r = m;
-  // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
-  small_ = xdot;
-  llt_.solveInPlace(small_);
-  y_.noalias() = js_.transpose() * small_;
-  if (avoid) {
-    small_.noalias() = js_ * grad_;
+  const double w_ref = (m != last_rows_ || k != last_rank_) ? wk : std::max(w_ref_, wk);
+  if (wk / w_ref < params_.mu) return false;
+  reference_manipulability(m, k, wk);
+  w = wk;
+  r = k;
+  if (wide) {
+    // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
+    small_ = xdot;
     llt_.solveInPlace(small_);
-    grad_.noalias() -= js_.transpose() * small_;
-    y_.noalias() -= params_.gradient_step_size * grad_;
+    y_.noalias() = js_.transpose() * small_;
+    if (avoid) {
+      small_.noalias() = js_ * grad_;
+      llt_.solveInPlace(small_);
+      grad_.noalias() -= js_.transpose() * small_;
+      y_.noalias() -= params_.gradient_step_size * grad_;
+    }
+  } else {
+    // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so
+    // there is no null space for joint-limit avoidance
+    small_.noalias() = js_.transpose() * xdot;
+    llt_.solveInPlace(small_);
+    y_ = small_;
   }
   return true;
 }
 
 void SriController::decompose() {
   const Eigen::Index m = js_.rows(), n = js_.cols();
-  // Hestenes: rotate pairs of columns of G = Js^T W until all are orthogonal; then
-  // Js = W diag(|g_i|) (g_i / |g_i|)^T. The Jacobian moves little per step, so starting from the
-  // last W a few sweeps finish it (from the identity it takes about six). Columns are
-  // contiguous and their squared norms are kept up to date while rotating, so a pair that is
-  // already orthogonal costs one dot product.
-  if (w_.rows() != m) w_.setIdentity(m, m);
-  g_.noalias() = js_.transpose() * w_;
-  norm2_.resize(m);
-  for (Eigen::Index i = 0; i < m; ++i) norm2_(i) = g_.col(i).squaredNorm();
+  // Hestenes: rotate pairs of columns of G = A^T W until all are orthogonal; then
+  // A = W diag(|g_i|) (g_i / |g_i|)^T. A is Js, or Js^T when there are fewer DOFs than rows, so
+  // that G has k = min(m, n) columns: more columns than their length could not all be
+  // orthogonal, and the extra ones would be rotated as rounding noise for many sweeps. The
+  // Jacobian moves little per step, so starting from the last W a few sweeps finish it (from the
+  // identity it takes about six). Columns are contiguous and their squared norms are kept up to
+  // date while rotating, so a pair that is already orthogonal costs one dot product.
+  const bool wide = m <= n;
+  const Eigen::Index k = wide ? m : n, len = wide ? n : m;
+  if (w_.rows() != k) w_.setIdentity(k, k);
+  if (wide) g_.noalias() = js_.transpose() * w_;
+  else g_.noalias() = js_ * w_;
+  norm2_.resize(k);
+  for (Eigen::Index i = 0; i < k; ++i) norm2_(i) = g_.col(i).squaredNorm();
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool rotated = false;
-    for (Eigen::Index i = 0; i + 1 < m; ++i) {
+    for (Eigen::Index i = 0; i + 1 < k; ++i) {
       double* gi = g_.col(i).data();
-      for (Eigen::Index j = i + 1; j < m; ++j) {
+      for (Eigen::Index j = i + 1; j < k; ++j) {
         double* gj = g_.col(j).data();
         double c = 0;
-        for (Eigen::Index r = 0; r < n; ++r) c += gi[r] * gj[r];
+        for (Eigen::Index r = 0; r < len; ++r) c += gi[r] * gj[r];
         const double a = norm2_(i), b = norm2_(j);
         // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
         if (!(c * c > kOrthoTol * kOrthoTol * a * b)) continue;
@@ -286,7 +304,7 @@ void SriController::decompose() {
         }
         const double sn = cs * t;
         double na = 0, nb = 0;
-        for (Eigen::Index r = 0; r < n; ++r) {
+        for (Eigen::Index r = 0; r < len; ++r) {
           const double p = gi[r], q = gj[r];
           gi[r] = cs * p - sn * q;
           gj[r] = sn * p + cs * q;
@@ -297,7 +315,7 @@ void SriController::decompose() {
         norm2_(j) = nb;
         double* wi = w_.col(i).data();
         double* wj = w_.col(j).data();
-        for (Eigen::Index r = 0; r < m; ++r) {
+        for (Eigen::Index r = 0; r < k; ++r) {
           const double p = wi[r], q = wj[r];
           wi[r] = cs * p - sn * q;
           wj[r] = sn * p + cs * q;
@@ -306,21 +324,23 @@ void SriController::decompose() {
     }
     if (!rotated) break;
   }
-  const Eigen::Index k = std::min(m, n);
-  order_.resize(static_cast<std::size_t>(m));
-  for (Eigen::Index i = 0; i < m; ++i) order_[static_cast<std::size_t>(i)] = i;
+  order_.resize(static_cast<std::size_t>(k));
+  for (Eigen::Index i = 0; i < k; ++i) order_[static_cast<std::size_t>(i)] = i;
   std::sort(order_.begin(), order_.end(), [&](Eigen::Index x, Eigen::Index y) {
     return norm2_(x) > norm2_(y) || (norm2_(x) == norm2_(y) && x < y);
   });
   sigma_.resize(k);
   u_.resize(m, k);
   v_.resize(n, k);
+  // Js = U diag(sigma) V^T: U = W, V = G / sigma for A = Js; the other way round for A = Js^T
+  auto& rotations = wide ? u_ : v_;
+  auto& normalized = wide ? v_ : u_;
   for (Eigen::Index i = 0; i < k; ++i) {
     const Eigen::Index c = order_[static_cast<std::size_t>(i)];
     sigma_(i) = std::sqrt(norm2_(c));
-    u_.col(i) = w_.col(c);
-    if (sigma_(i) > 0) v_.col(i) = g_.col(c) / sigma_(i);
-    else v_.col(i).setZero();
+    rotations.col(i) = w_.col(c);
+    if (sigma_(i) > 0) normalized.col(i) = g_.col(c) / sigma_(i);
+    else normalized.col(i).setZero();
   }
 }
 

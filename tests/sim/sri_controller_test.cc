@@ -139,6 +139,39 @@ TEST(SriController, FewerDofsThanTaskRowsGivesLeastSquares) {
   EXPECT_EQ(r.lambda, 0.0);
 }
 
+TEST(SriController, FewerDofsThanRowsNearASingularityFollowTheReferenceEveryStep) {
+  // a planar 2-link arm in six rows straightening out (q2 to 1e-3): from some step on
+  // sigma2^2 / sigma1^2 < lambda0 and the SVD decides (Js^T decomposed, with two columns),
+  // warm-started from the step before. mu = 0 leaves only the conditioning rule, so every
+  // step can be checked against Eigen's SVD and the damped least squares.
+  SriParams p = no_gradient();
+  p.mu = 0;
+  SriController c(p, free_joints(2));
+  const Eigen::VectorXd xdot = (Eigen::VectorXd(6) << 0.4, -0.3, 0.2, 0.1, -0.2, 0.5).finished();
+  int damped = 0;
+  for (int step = 0; step <= 40; ++step) {
+    const Eigen::Vector2d q(0.2, 0.3 * std::pow(1e-3 / 0.3, step / 40.0));
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, 2);
+    J.topRows(2) = planar_jacobian(kL2, q);
+    J.row(5) << 0.1, 0.05;  // a little of every row, so that none is exactly zero
+    const SriResult& r = c.solve(J, xdot, q);
+    ASSERT_TRUE(r.ok());
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    const double s1 = svd.singularValues()(0), s2 = svd.singularValues()(1);
+    const double t = s2 * s2 / (s1 * s1);
+    const double lambda = t < p.lambda0 ? p.lambda0 * s1 * s1 * (1 - t / p.lambda0) * (1 - t / p.lambda0) : 0.0;
+    damped += lambda > 0;
+    EXPECT_EQ(r.rank, 2) << "step " << step;
+    EXPECT_NEAR(r.manipulability, s1 * s2, 1e-12 * s1 * s1) << "step " << step;
+    EXPECT_NEAR(r.lambda, lambda, 1e-12 * s1 * s1) << "step " << step;
+    const Eigen::VectorXd ref =
+        (J.transpose() * J + lambda * Eigen::Matrix2d::Identity()).ldlt().solve(J.transpose() * xdot);
+    EXPECT_NEAR((r.qdot - ref).norm(), 0.0, 1e-9 * ref.norm()) << "step " << step;
+  }
+  EXPECT_GT(damped, 5);
+  EXPECT_LT(damped, 35);
+}
+
 TEST(SriController, PlanarArmInSixRowsIgnoresRowsNoJointMoves) {
   // rows (vx, vy, vz, wx, wy, wz) of a planar 3-link arm: vz, wx, wy are zero rows;
   // the arm is square in (vx, vy, wz), so those components are tracked exactly, undamped

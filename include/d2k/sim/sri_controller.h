@@ -94,9 +94,9 @@ class SriController {
   // js_ = u_ diag(sigma_) v_^T (thin, decreasing) by one-sided Jacobi rotations of the columns
   // of js_^T w_, w_ warm-started from the previous call (docs/controllers.md)
   void decompose();
-  // the pseudo-inverse solution through the Cholesky factor of Js Js^T, where that is exact and
-  // needs no damping: at least as many DOFs as rows and Js certainly well conditioned
-  // (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
+  // the pseudo-inverse solution through the Cholesky factor of Js Js^T (or of Js^T Js with
+  // fewer DOFs than rows), where that is exact and needs no damping: Js certainly well
+  // conditioned (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
   // the SVD has to decide, with no state changed
   bool solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w, Eigen::Index& r);
   // w_ref after taking in w (forgotten first when the rows or the rank changed)
@@ -117,17 +117,17 @@ class SriController {
   Eigen::MatrixXd u_;         // m x k, k = min(m, n): left singular vectors of js_
   Eigen::MatrixXd v_;         // n x k: right singular vectors
   Eigen::VectorXd sigma_;     // k: singular values, decreasing
-  Eigen::MatrixXd w_;         // m x m orthogonal: the rotations so far (the left singular vectors)
-  Eigen::MatrixXd g_;         // n x m: js_^T w_, its columns made orthogonal
-  Eigen::VectorXd norm2_;     // m: squared norms of the columns of g_
-  // the well-conditioned path's m x m matrices, m <= 6 (one end effector): no heap, and
-  // Eigen's small-matrix code
+  Eigen::MatrixXd w_;         // k x k orthogonal, k = min(m, n): the rotations so far (U, or V when n < m)
+  Eigen::MatrixXd g_;         // n x m: js_^T w_ (m x n: js_ w_ when n < m), its columns made orthogonal
+  Eigen::VectorXd norm2_;     // k: squared norms of the columns of g_
+  // the well-conditioned path's k x k matrices, k = min(m, n) <= 6 (one end effector): no
+  // heap, and Eigen's small-matrix code
   static constexpr int kFastMaxRows = 6;
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFastMaxRows, kFastMaxRows>;
-  SmallMatrix gram_;     // Js Js^T
-  SmallMatrix shifted_;  // Js Js^T - c |Js Js^T|_inf I
+  SmallMatrix gram_;     // Js Js^T, or Js^T Js when n < m
+  SmallMatrix shifted_;  // gram_ - c |gram_|_inf I
   Eigen::LLT<SmallMatrix> llt_, shifted_llt_;
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFastMaxRows, 1> small_;  // m
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFastMaxRows, 1> small_;  // k
   std::vector<Eigen::Index> order_;  // columns of g_ by decreasing norm
   Eigen::VectorXd gain_;      // min(m, n): sigma_i / (sigma_i^2 + lambda)
   Eigen::VectorXd tmp_m_;     // m

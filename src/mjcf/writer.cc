@@ -247,7 +247,8 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   }
   // contacts: four per colliding geom (floor, neighbours, mesh faces); rows: four per
   // contact (a pyramidal friction cone of condim 3) plus two per joint limit. The evaluator
-  // fails a design that fills them rather than drop contacts.
+  // fails a dynamic design that fills them rather than drop contacts; kinematic models
+  // collect no contacts, so they get room for one
   const int nconmax = opt.kinematic_only ? 1 : 20 + 4 * (colliding + static_cast<int>(opt.obstacles.size()));
   const int njmax = opt.kinematic_only ? 1 : 4 * nconmax + 2 * scalar_joints;
   XMLElement* size = child(root, "size");

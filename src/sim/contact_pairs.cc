@@ -122,6 +122,19 @@ CountedPairs counted_geom_pairs(const mjModel* m, const std::vector<int>& robot_
 
 namespace {
 
+// two points farther apart than reach
+bool apart(const mjtNum* a, const mjtNum* b, mjtNum reach) {
+  const mjtNum dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz > reach * reach;
+}
+
+// height of a point above a plane geom, along its normal
+mjtNum height_above(const mjData* d, int plane, const mjtNum* x) {
+  const mjtNum* p = d->geom_xpos + 3 * plane;
+  const mjtNum* z = d->geom_xmat + 9 * plane;
+  return (x[0] - p[0]) * z[2] + (x[1] - p[1]) * z[5] + (x[2] - p[2]) * z[8];
+}
+
 void world_centre(const mjData* d, const ContactGroup& g, mjtNum* out) {
   const mjtNum* x = d->xpos + 3 * g.body;
   const mjtNum* R = d->xmat + 9 * g.body;
@@ -137,18 +150,14 @@ bool groups_apart(const mjData* d, const ContactGroup& a, const ContactGroup& b)
     if (!std::isfinite(other.radius)) return false;
     mjtNum c[3];
     world_centre(d, other, c);
-    const mjtNum* p = d->geom_xpos + 3 * plane.plane;
-    const mjtNum* z = d->geom_xmat + 9 * plane.plane;
-    const mjtNum height = (c[0] - p[0]) * z[2] + (c[1] - p[1]) * z[5] + (c[2] - p[2]) * z[8];
-    return height > other.radius;
+    return height_above(d, plane.plane, c) > other.radius;
   }
   const mjtNum reach = a.radius + b.radius;
   if (!std::isfinite(reach)) return false;
   mjtNum ca[3], cb[3];
   world_centre(d, a, ca);
   world_centre(d, b, cb);
-  const mjtNum dx = ca[0] - cb[0], dy = ca[1] - cb[1], dz = ca[2] - cb[2];
-  return dx * dx + dy * dy + dz * dz > reach * reach;
+  return apart(ca, cb, reach);
 }
 
 }  // namespace
@@ -159,16 +168,12 @@ bool any_contact(const mjModel* m, const mjData* d, const CountedPairs& counted)
     if (groups_apart(d, counted.groups[gp.group1], counted.groups[gp.group2])) continue;
     for (int i = gp.begin; i < gp.end; ++i) {
       const GeomPair& p = counted.pairs[i];
-      const mjtNum* x1 = d->geom_xpos + 3 * p.g1;
       const mjtNum* x2 = d->geom_xpos + 3 * p.g2;
       if (p.reach > 0) {
-        const mjtNum dx = x1[0] - x2[0], dy = x1[1] - x2[1], dz = x1[2] - x2[2];
-        if (dx * dx + dy * dy + dz * dz > p.reach * p.reach) continue;
+        if (apart(d->geom_xpos + 3 * p.g1, x2, p.reach)) continue;
       } else if (m->geom_type[p.g1] == mjGEOM_PLANE && m->geom_rbound[p.g2] > 0) {
         // a plane against a bounded geom: the geom's centre above the plane by more than its reach
-        const mjtNum* z = d->geom_xmat + 9 * p.g1;
-        const mjtNum height = (x2[0] - x1[0]) * z[2] + (x2[1] - x1[1]) * z[5] + (x2[2] - x1[2]) * z[8];
-        if (height > p.margin + m->geom_rbound[p.g2]) continue;
+        if (height_above(d, p.g1, x2) > p.margin + m->geom_rbound[p.g2]) continue;
       }
       if (p.collide(m, d, con, p.g1, p.g2, p.margin) > 0) return true;
     }

@@ -15,8 +15,8 @@ constexpr double kRankTol = 1e-9;
 // many sweeps (convergence is quadratic: from the identity a 6x6 takes about six)
 constexpr double kOrthoTol = 1e-12;
 constexpr int kMaxSweeps = 60;
-// the pseudo-inverse through Js Js^T needs sigma_m^2 / sigma_1^2 at least this (rounding error
-// grows with its inverse; below it the SVD takes over)
+// the pseudo-inverse through a Gram matrix needs sigma_k^2 / sigma_1^2 at least this (rounding
+// error grows with its inverse; below it the SVD takes over)
 constexpr double kFastMinConditioning = 1e-4;
 
 bool non_negative(double x) { return std::isfinite(x) && x >= 0; }
@@ -201,14 +201,15 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   return result_;
 }
 
+double SriController::reference_with(Eigen::Index rows, Eigen::Index rank, double w) const {
+  // a different task (rows) or rank is a different manipulability: the reference starts over
+  return rows != last_rows_ || rank != last_rank_ ? w : std::max(w_ref_, w);
+}
+
 double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w) {
-  // a different task (rows) or rank is a different manipulability: forget the reference
-  if (rows != last_rows_ || rank != last_rank_) {
-    w_ref_ = 0;
-    last_rows_ = rows;
-    last_rank_ = rank;
-  }
-  w_ref_ = std::max(w_ref_, w);
+  w_ref_ = reference_with(rows, rank, w);
+  last_rows_ = rows;
+  last_rank_ = rank;
   return w_ref_;
 }
 
@@ -233,8 +234,7 @@ bool SriController::solve_well_conditioned(const Eigen::Ref<const Eigen::VectorX
   double wk = 1;
   for (Eigen::Index i = 0; i < k; ++i) wk *= llt_.matrixLLT()(i, i);
   // damping by the manipulability ratio needs sigma_1: left to the SVD
-  const double w_ref = (m != last_rows_ || k != last_rank_) ? wk : std::max(w_ref_, wk);
-  if (wk / w_ref < params_.mu) return false;
+  if (wk / reference_with(m, k, wk) < params_.mu) return false;
   reference_manipulability(m, k, wk);
   w = wk;
   r = k;

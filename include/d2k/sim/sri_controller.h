@@ -92,14 +92,17 @@ class SriController {
  private:
   const SriResult& fail(SriStatus s, Eigen::Index n);
   // js_ = u_ diag(sigma_) v_^T (thin, decreasing) by one-sided Jacobi rotations of the columns
-  // of js_^T w_, w_ warm-started from the previous call (docs/controllers.md)
+  // of js_^T w_ (js_ w_ with fewer DOFs than rows), w_ warm-started from the previous call
+  // (docs/controllers.md)
   void decompose();
   // the pseudo-inverse solution through the Cholesky factor of Js Js^T (or of Js^T Js with
   // fewer DOFs than rows), where that is exact and needs no damping: Js certainly well
   // conditioned (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
   // the SVD has to decide, with no state changed
   bool solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w, Eigen::Index& r);
-  // w_ref after taking in w (forgotten first when the rows or the rank changed)
+  // w_ref after taking in w (forgotten first when the rows or the rank changed), without and
+  // with keeping it
+  double reference_with(Eigen::Index rows, Eigen::Index rank, double w) const;
   double reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w);
 
   SriParams params_;

@@ -128,53 +128,96 @@ bool apart(const mjtNum* a, const mjtNum* b, mjtNum reach) {
   return dx * dx + dy * dy + dz * dz > reach * reach;
 }
 
-// height of a point above a plane geom, along its normal
+// height of a point above a plane geom, along its normal (its pose computed)
 mjtNum height_above(const mjData* d, int plane, const mjtNum* x) {
   const mjtNum* p = d->geom_xpos + 3 * plane;
   const mjtNum* z = d->geom_xmat + 9 * plane;
   return (x[0] - p[0]) * z[2] + (x[1] - p[1]) * z[5] + (x[2] - p[2]) * z[8];
 }
 
+// geom poses computed at most once per call, and only for the geoms a test needs
+class GeomPoses {
+ public:
+  GeomPoses(const mjModel* m, mjData* d, ContactScratch& s) : m_(m), d_(d), s_(s) {}
+  // geom_xpos of g
+  const mjtNum* position(int g) {
+    if (s_.placed[g] != s_.call) {
+      mj_local2Global(d_, d_->geom_xpos + 3 * g, nullptr, m_->geom_pos + 3 * g, nullptr, m_->geom_bodyid[g],
+                      m_->geom_sameframe[g]);
+      s_.placed[g] = s_.call;
+    }
+    return d_->geom_xpos + 3 * g;
+  }
+  // geom_xpos and geom_xmat of g
+  void pose(int g) {
+    position(g);
+    if (s_.turned[g] != s_.call) {
+      mj_local2Global(d_, nullptr, d_->geom_xmat + 9 * g, nullptr, m_->geom_quat + 4 * g, m_->geom_bodyid[g],
+                      m_->geom_sameframe[g]);
+      s_.turned[g] = s_.call;
+    }
+  }
+
+ private:
+  const mjModel* m_;
+  mjData* d_;
+  ContactScratch& s_;
+};
+
+// the group's sphere centre in the world
 void world_centre(const mjData* d, const ContactGroup& g, mjtNum* out) {
   const mjtNum* x = d->xpos + 3 * g.body;
   const mjtNum* R = d->xmat + 9 * g.body;
   for (int k = 0; k < 3; ++k) out[k] = x[k] + R[3 * k] * g.centre[0] + R[3 * k + 1] * g.centre[1] + R[3 * k + 2] * g.centre[2];
 }
 
-// the two groups' spheres are apart, or a sphere is above a plane by more than its radius
-bool groups_apart(const mjData* d, const ContactGroup& a, const ContactGroup& b) {
+// the two groups' spheres (centres ca, cb) are apart, or a sphere is above a plane by more
+// than its radius
+bool groups_apart(const mjData* d, GeomPoses& poses, const ContactGroup& a, const mjtNum* ca, const ContactGroup& b,
+                  const mjtNum* cb) {
   if (a.plane >= 0 && b.plane >= 0) return false;
   if (a.plane >= 0 || b.plane >= 0) {
-    const ContactGroup& plane = a.plane >= 0 ? a : b;
-    const ContactGroup& other = a.plane >= 0 ? b : a;
+    const bool a_is_plane = a.plane >= 0;
+    const ContactGroup& other = a_is_plane ? b : a;
     if (!std::isfinite(other.radius)) return false;
-    mjtNum c[3];
-    world_centre(d, other, c);
-    return height_above(d, plane.plane, c) > other.radius;
+    const int plane = a_is_plane ? a.plane : b.plane;
+    poses.pose(plane);
+    return height_above(d, plane, a_is_plane ? cb : ca) > other.radius;
   }
   const mjtNum reach = a.radius + b.radius;
   if (!std::isfinite(reach)) return false;
-  mjtNum ca[3], cb[3];
-  world_centre(d, a, ca);
-  world_centre(d, b, cb);
   return apart(ca, cb, reach);
 }
 
 }  // namespace
 
-bool any_contact(const mjModel* m, const mjData* d, const CountedPairs& counted) {
+bool any_contact(const mjModel* m, mjData* d, const CountedPairs& counted, ContactScratch& s) {
+  if (s.placed.size() != static_cast<size_t>(m->ngeom)) {
+    s.placed.assign(m->ngeom, 0);
+    s.turned.assign(m->ngeom, 0);
+    s.call = 0;
+  }
+  s.centre.resize(3 * counted.groups.size());
+  ++s.call;
+  for (size_t i = 0; i < counted.groups.size(); ++i) world_centre(d, counted.groups[i], s.centre.data() + 3 * i);
+  GeomPoses poses(m, d, s);
   mjContact con[mjMAXCONPAIR];
   for (const GroupPair& gp : counted.group_pairs) {
-    if (groups_apart(d, counted.groups[gp.group1], counted.groups[gp.group2])) continue;
+    if (groups_apart(d, poses, counted.groups[gp.group1], s.centre.data() + 3 * gp.group1, counted.groups[gp.group2],
+                     s.centre.data() + 3 * gp.group2))
+      continue;
     for (int i = gp.begin; i < gp.end; ++i) {
       const GeomPair& p = counted.pairs[i];
-      const mjtNum* x2 = d->geom_xpos + 3 * p.g2;
+      const mjtNum* x2 = poses.position(p.g2);
       if (p.reach > 0) {
-        if (apart(d->geom_xpos + 3 * p.g1, x2, p.reach)) continue;
+        if (apart(poses.position(p.g1), x2, p.reach)) continue;
       } else if (m->geom_type[p.g1] == mjGEOM_PLANE && m->geom_rbound[p.g2] > 0) {
         // a plane against a bounded geom: the geom's centre above the plane by more than its reach
+        poses.pose(p.g1);
         if (height_above(d, p.g1, x2) > p.margin + m->geom_rbound[p.g2]) continue;
       }
+      poses.pose(p.g1);
+      poses.pose(p.g2);
       if (p.collide(m, d, con, p.g1, p.g2, p.margin) > 0) return true;
     }
   }

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "d2k/mjcf/mujoco_guard.h"
+#include "d2k/sim/kinematics.h"
 
 namespace d2k {
 namespace {
@@ -199,13 +200,14 @@ class Simulation {
   }
 
   // kinematics (and for dynamics everything position and velocity dependent) at the current
-  // state; body velocities only where a relative path's frame needs them
+  // state; body velocities only where a relative path's frame needs them. Kinematic steps
+  // leave the geoms to the collision check, which places the few it tests.
   void refresh(bool dynamic) {
     if (dynamic) {
       mj_step1(m_, data_);
       return;
     }
-    mj_kinematics(m_, data_);
+    body_kinematics(m_, data_);
     mj_comPos(m_, data_);
     if (relative_paths_) mj_comVel(m_, data_);
   }
@@ -434,7 +436,7 @@ class Simulation {
     mt[int(MetricId::Energy)].add(power, dt);
     mt[int(MetricId::LinkDeflection)].add(deflection(), dt);
     if (t_.collisions.enabled) {
-      colliding_now_ = dynamic ? colliding() : any_contact(m_, data_, d_.counted_pairs);
+      colliding_now_ = dynamic ? colliding() : any_contact(m_, data_, d_.counted_pairs, contact_scratch_);
       collision_steps_ += colliding_now_;
     }
     const bool at_limit = std::any_of(d_.dofs.begin(), d_.dofs.end(), [&](const DesignDof& f) {
@@ -577,6 +579,7 @@ class Simulation {
   double time_ = 0;
   long collision_steps_ = 0, limit_steps_ = 0;
   bool colliding_now_ = false;
+  ContactScratch contact_scratch_;  // the kinematic collision check's
   std::string stop_reason_;
   Clock::time_point start_;
 };

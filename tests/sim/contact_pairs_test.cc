@@ -4,9 +4,12 @@
 // contacts for counted ones says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "d2k/sim/contact_pairs.h"
+#include "d2k/sim/kinematics.h"
 #include "eval_fixture.h"
 
 namespace d2k {
@@ -33,11 +36,14 @@ bool mujoco_says(const Design& d, mjData* data) {
   return false;
 }
 
-// compares the two answers at `poses` random joint positions within the limits; returns how
-// many poses collided
+// compares the answers at `poses` random joint positions within the limits; returns how
+// many poses collided. any_contact runs twice: after mj_kinematics, and after body_kinematics
+// with every geom pose poisoned, so that it must place each geom it tests itself (its scratch
+// carried from pose to pose, as in an evaluation).
 int compare_at_random_poses(const Design& d, int poses, unsigned seed) {
   const mjModel* m = d.model->get();
-  MjDataPtr data = d.model->make_data();
+  MjDataPtr data = d.model->make_data(), lazy = d.model->make_data();
+  ContactScratch full_scratch, lazy_scratch;
   std::mt19937 rng(seed);
   int colliding = 0;
   for (int k = 0; k < poses; ++k) {
@@ -47,10 +53,16 @@ int compare_at_random_poses(const Design& d, int poses, unsigned seed) {
       const double lo = f.limited ? f.lower : -M_PI, hi = f.limited ? f.upper : M_PI;
       data->qpos[f.qpos] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
+    mju_copy(lazy->qpos, data->qpos, m->nq);
+    std::fill(lazy->geom_xpos, lazy->geom_xpos + 3 * m->ngeom, std::nan(""));
+    std::fill(lazy->geom_xmat, lazy->geom_xmat + 9 * m->ngeom, std::nan(""));
     mj_kinematics(m, data.get());
-    const bool ours = any_contact(m, data.get(), d.counted_pairs);
+    body_kinematics(m, lazy.get());
+    const bool ours = any_contact(m, data.get(), d.counted_pairs, full_scratch);
+    const bool ours_placing_geoms = any_contact(m, lazy.get(), d.counted_pairs, lazy_scratch);
     const bool theirs = mujoco_says(d, data.get());
     EXPECT_EQ(ours, theirs) << "pose " << k;
+    EXPECT_EQ(ours_placing_geoms, theirs) << "pose " << k << ", geoms placed by any_contact";
     colliding += theirs;
   }
   return colliding;

@@ -54,9 +54,19 @@ bool counts_as_collision(const std::vector<int>& robot_body, const std::vector<s
 CountedPairs counted_geom_pairs(const mjModel* m, const std::vector<int>& robot_body,
                                 const std::vector<std::vector<int>>& body_distance, const TaskCollisions& c);
 
-// true when one of the pairs is in contact at d's geom poses (after mj_kinematics); the
-// same answer as mj_collision followed by a scan of its contacts for counted ones. Groups
-// whose spheres are apart skip their geom pairs.
-bool any_contact(const mjModel* m, const mjData* d, const CountedPairs& pairs);
+// what any_contact reuses from call to call (one per evaluation, like its mjData)
+struct ContactScratch {
+  std::vector<mjtNum> centre;    // 3 per group: its sphere's centre in the world (m)
+  std::vector<unsigned> placed;  // per geom: the call that last wrote its geom_xpos
+  std::vector<unsigned> turned;  // per geom: the call that last wrote its geom_xmat
+  unsigned call = 0;             // calls so far
+};
+
+// true when one of the pairs is in contact at d's body poses (after body_kinematics or
+// mj_kinematics); the same answer as mj_kinematics and mj_collision followed by a scan of its
+// contacts for counted ones. Groups whose spheres are apart skip their geom pairs; the geoms it
+// does test get their poses computed here, as mj_kinematics would (the others' are left as
+// they were).
+bool any_contact(const mjModel* m, mjData* d, const CountedPairs& pairs, ContactScratch& scratch);
 
 }  // namespace d2k

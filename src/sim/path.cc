@@ -331,12 +331,13 @@ double PathFollower::completion() const {
 Eigen::Vector3d PathFollower::cross_track_error(const Eigen::Vector3d& pos,
                                                 const std::optional<Pose>& frame) const {
   require_frame(frame.has_value());
-  const Pose f = frame ? *frame : Pose::Identity();
-  const Eigen::Vector3d p = f.inverse(Eigen::Isometry) * pos;
+  // (a world path skips the frame's identity transforms, which change no digit)
+  const Eigen::Vector3d p = frame ? Eigen::Vector3d(frame->inverse(Eigen::Isometry) * pos) : pos;
   const Segment s = segment();
   const Eigen::Vector3d ab = s.b - s.a;
   const double lambda = ab.squaredNorm() > 0 ? std::clamp((p - s.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0;
-  return f.linear() * (s.a + lambda * ab - p);
+  const Eigen::Vector3d error = s.a + lambda * ab - p;
+  return frame ? Eigen::Vector3d(frame->linear() * error) : error;
 }
 
 Eigen::Vector3d PathFollower::orientation_error(const Eigen::Quaterniond& q,

@@ -57,9 +57,11 @@ struct MetricSamples {
   double last = std::numeric_limits<double>::quiet_NaN();
   long count = 0;
 
+  // (comparisons, not std::fmin and std::fmax: the same values, a NaN sample skipped too, but
+  // inline rather than two library calls per metric and step)
   void add(double v, double dt) {
-    min = std::fmin(min, v);
-    max = std::fmax(max, v);
+    if (v < min) min = v;
+    if (v > max) max = v;
     sum += v;
     sum_sq += v * v;
     integral += v * dt;

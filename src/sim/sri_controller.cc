@@ -52,6 +52,54 @@ SriStatus check_costs(const SriCosts& c) {
                                                               : SriStatus::InvalidCosts;
 }
 
+// K x K matrices of the Gram path: column-major, leading dimension K, lower triangle used
+// L L^T = A in place of A's lower triangle; false unless every pivot is > 0 (a NaN fails too)
+template <int K>
+bool cholesky_in_place(double* a) {
+#pragma GCC unroll 6
+  for (int j = 0; j < K; ++j) {
+    double d = a[j + j * K];
+#pragma GCC unroll 6
+    for (int p = 0; p < j; ++p) d -= a[j + p * K] * a[j + p * K];
+    if (!(d > 0)) return false;
+    const double ljj = std::sqrt(d);
+    a[j + j * K] = ljj;
+#pragma GCC unroll 6
+    for (int i = j + 1; i < K; ++i) {
+      double x = a[i + j * K];
+#pragma GCC unroll 6
+      for (int p = 0; p < j; ++p) x -= a[i + p * K] * a[j + p * K];
+      a[i + j * K] = x / ljj;
+    }
+  }
+  return true;
+}
+
+// b = (L L^T)^-1 b
+template <int K>
+void cholesky_solve(const double* l, double* b) {
+#pragma GCC unroll 6
+  for (int i = 0; i < K; ++i) {
+    double x = b[i];
+#pragma GCC unroll 6
+    for (int p = 0; p < i; ++p) x -= l[i + p * K] * b[p];
+    b[i] = x / l[i + i * K];
+  }
+#pragma GCC unroll 6
+  for (int i = K - 1; i >= 0; --i) {
+    double x = b[i];
+#pragma GCC unroll 6
+    for (int p = i + 1; p < K; ++p) x -= l[p + i * K] * b[p];
+    b[i] = x / l[i + i * K];
+  }
+}
+
+double dot(const double* a, const double* b, Eigen::Index len) {
+  double x = 0;
+  for (Eigen::Index i = 0; i < len; ++i) x += a[i] * b[i];
+  return x;
+}
+
 }  // namespace
 
 const char* to_string(SriStatus s) {
@@ -81,13 +129,19 @@ void SriController::set_mode(SriMode m) {
 }
 
 const SriResult& SriController::fail(SriStatus s, Eigen::Index n) {
+  still(n);
+  result_.status = s;
+  return result_;
+}
+
+const SriResult& SriController::still(Eigen::Index n) {
   result_.qdot.setZero(n);
   result_.manipulability = 0;
   result_.lambda = 0;
   result_.velocity_scale = 1;
   result_.rate = 0;
   result_.rank = 0;
-  result_.status = s;
+  result_.status = SriStatus::Ok;
   return result_;
 }
 
@@ -100,41 +154,51 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
   if (n != joints_.lower.size() || q.size() != n || xdot.size() != m) {
     return fail(SriStatus::BadDimensions, n);
   }
-  if (!J.allFinite() || !xdot.allFinite() || !q.allFinite()) {
-    return fail(SriStatus::NonFiniteInput, n);
-  }
-  // column weights: inactive DOFs (mode, or no effect on any end effector with a path) get 0
+  // column weights: inactive DOFs (mode, or no effect on any end effector with a path) get 0.
+  // One pass over J finds its non-finite entries and its zero columns, and fills Js = J S.
   const double chain_cost = mode_ == SriMode::Normal ? costs_.sim_chain : costs_.chain;
   const double base_cost = mode_ == SriMode::Normal ? costs_.base : 1.0;
+  const double base_scale = 1.0 / std::sqrt(base_cost), chain_scale = 1.0 / std::sqrt(chain_cost);
   scale_.resize(n);
+  js_.resize(m, n);
+  // (x * 0 is 0 for a finite x, NaN for an infinity or NaN, so a sum of them is 0 exactly
+  // when all are finite; the sum of |x| is 0 exactly when all are 0)
   Eigen::Index active = 0;
+  double non_finite = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
     const bool base = joints_.is_base[static_cast<std::size_t>(j)];
-    const bool off = (mode_ == SriMode::FindBasePose && !base) || (J.col(j).array() == 0).all();
-    scale_(j) = off ? 0.0 : 1.0 / std::sqrt(base ? base_cost : chain_cost);
-    if (!off) ++active;
+    const double s = mode_ == SriMode::FindBasePose && !base ? 0.0 : base ? base_scale : chain_scale;
+    const double* col = J.data() + j * J.outerStride();
+    double* out = js_.data() + j * m;
+    double magnitude = 0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      non_finite += col[i] * 0.0;
+      magnitude += std::abs(col[i]);
+      out[i] = col[i] * s;  // a zero column stays zero
+    }
+    const bool off = s == 0 || magnitude == 0;
+    scale_(j) = off ? 0.0 : s;
+    active += !off;
   }
-  js_.noalias() = J * scale_.asDiagonal();
-
-  result_.qdot.setZero(n);
-  result_.manipulability = 0;
-  result_.lambda = 0;
-  result_.velocity_scale = 1;
-  result_.rate = 0;
-  result_.rank = 0;
-  result_.status = SriStatus::Ok;
-  if (active == 0 || m == 0) return result_;
+  for (Eigen::Index i = 0; i < m; ++i) non_finite += xdot(i) * 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) non_finite += q(j) * 0.0;
+  if (non_finite != 0) return fail(SriStatus::NonFiniteInput, n);
+  if (active == 0 || m == 0) return still(n);
 
   // null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space of Js)
   bool avoid = false;
   if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
     grad_.resize(n);
     joint_limit_gradient(q, joints_, grad_);
+    double norm2 = 0;
     for (Eigen::Index j = 0; j < n; ++j) {
       if (scale_(j) == 0) grad_(j) = 0;
+      norm2 += grad_(j) * grad_(j);
     }
-    avoid = grad_.norm() > params_.ignore_limit_thresh;
-    if (avoid) grad_.array() *= scale_.array();
+    avoid = std::sqrt(norm2) > params_.ignore_limit_thresh;
+    if (avoid) {
+      for (Eigen::Index j = 0; j < n; ++j) grad_(j) *= scale_(j);
+    }
   }
 
   double w = 0, lam = 0;
@@ -144,7 +208,7 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
     decompose();
     const auto& sigma = sigma_;
     const double s1 = sigma(0);
-    if (!(s1 > 0)) return result_;
+    if (!(s1 > 0)) return still(n);
 
     // rank r: singular values below kRankTol sigma1 are directions no DOF moves (out-of-plane
     // rows of a planar robot, an exact singularity) and take no part in w or the inverse
@@ -164,40 +228,68 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
     const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
     lam = std::max(lam_ratio, lam_cond);
 
-    // gains sigma / (sigma^2 + lambda) up to the rank, zero beyond
-    gain_.setZero(sigma.size());
-    for (Eigen::Index i = 0; i < r; ++i) gain_(i) = sigma(i) / (sigma(i) * sigma(i) + lam);
-
-    // task part in weighted coordinates: y = V diag(gain) U^T xdot
-    tmp_k_.noalias() = u_.transpose() * xdot;
-    tmp_k_.array() *= gain_.array();
-    y_.noalias() = v_ * tmp_k_;
+    // task part in weighted coordinates: y = V_r diag(sigma / (sigma^2 + lambda)) U_r^T xdot.
+    // With A = Js (m <= n): U_i = w_i, V_i = g_i / sigma_i; with A = Js^T the other way round,
+    // so either way the i-th term is g_i (g_i or w_i . xdot) / (sigma_i^2 + lambda) or
+    // w_i (g_i . xdot) / (sigma_i^2 + lambda)
+    const bool wide = m <= n;
+    const Eigen::Index len = g_.rows(), k = w_.rows();
+    y_.setZero(n);
+    for (Eigen::Index i = 0; i < r; ++i) {
+      const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+      const double* gc = g_.data() + c * len;
+      const double* wc = w_.data() + c * k;
+      const double inv = 1 / (sigma(i) * sigma(i) + lam);
+      if (wide) y_ += (dot(wc, xdot.data(), m) * inv) * g_.col(c);
+      else y_ += (dot(gc, xdot.data(), m) * inv) * w_.col(c);
+    }
 
     // P = I - V_r V_r^T
     if (avoid) {
-      const auto vr = v_.leftCols(r);
-      tmp_k_.head(r).noalias() = vr.transpose() * grad_;
-      grad_.noalias() -= vr * tmp_k_.head(r);
-      y_.noalias() -= params_.gradient_step_size * grad_;
+      tmp_k_.resize(r);
+      for (Eigen::Index i = 0; i < r; ++i) {
+        const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+        tmp_k_(i) = wide ? dot(g_.data() + c * len, grad_.data(), n) / (sigma(i) * sigma(i))
+                         : dot(w_.data() + c * k, grad_.data(), n);
+      }
+      for (Eigen::Index i = 0; i < r; ++i) {
+        const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+        if (wide) grad_ -= tmp_k_(i) * g_.col(c);
+        else grad_ -= tmp_k_(i) * w_.col(c);
+      }
+      y_ -= params_.gradient_step_size * grad_;
     }
   }
 
   // back to joint coordinates, then one common factor so no joint exceeds its speed limit
-  result_.qdot = scale_.cwiseProduct(y_);
+  result_.qdot.resize(n);
   double vs = 1;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double a = std::abs(result_.qdot(j));
+    const double v = scale_(j) * y_(j);
+    result_.qdot(j) = v;
+    const double a = std::abs(v);
     if (a > joints_.qdot_max(j)) vs = std::min(vs, joints_.qdot_max(j) / a);
   }
-  result_.qdot *= vs;
-  if (!result_.qdot.allFinite()) return fail(SriStatus::NonFiniteResult, n);
+  bool finite_result = true;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    result_.qdot(j) *= vs;
+    finite_result = finite_result && std::isfinite(result_.qdot(j));
+  }
+  if (!finite_result) return fail(SriStatus::NonFiniteResult, n);
 
-  tmp_m_.noalias() = J * result_.qdot;
+  // rate = |J qdot|
+  tmp_m_.setZero(m);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double* col = J.data() + j * J.outerStride();
+    const double v = result_.qdot(j);
+    for (Eigen::Index i = 0; i < m; ++i) tmp_m_(i) += col[i] * v;
+  }
   result_.manipulability = w;
   result_.lambda = lam;
   result_.velocity_scale = vs;
-  result_.rate = tmp_m_.norm();
+  result_.rate = std::sqrt(dot(tmp_m_.data(), tmp_m_.data(), m));
   result_.rank = static_cast<int>(r);
+  result_.status = SriStatus::Ok;
   return result_;
 }
 
@@ -215,46 +307,88 @@ double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index r
 
 bool SriController::solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w,
                                            Eigen::Index& r) {
+  switch (std::min(js_.rows(), js_.cols())) {
+    case 1: return solve_gram<1>(xdot.data(), avoid, w, r);
+    case 2: return solve_gram<2>(xdot.data(), avoid, w, r);
+    case 3: return solve_gram<3>(xdot.data(), avoid, w, r);
+    case 4: return solve_gram<4>(xdot.data(), avoid, w, r);
+    case 5: return solve_gram<5>(xdot.data(), avoid, w, r);
+    case 6: return solve_gram<6>(xdot.data(), avoid, w, r);
+    default: return false;
+  }
+}
+
+template <int K>
+bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
+  static_assert(K >= 1 && K <= kFastMaxRows, "the Gram path is for one end effector");
   const Eigen::Index m = js_.rows(), n = js_.cols();
+  const double* js = js_.data();
   // the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
-  // G = Js^T Js (n x n); either has the squared singular values of Js
+  // G = Js^T Js (n x n); either has the squared singular values of Js. Lower triangle only.
   const bool wide = m <= n;
-  const Eigen::Index k = wide ? m : n;
-  if (k > kFastMaxRows) return false;
-  if (wide) gram_.noalias() = js_.lazyProduct(js_.transpose());
-  else gram_.noalias() = js_.transpose().lazyProduct(js_);
+  double gram[K * K] = {};
+  if (wide) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double* c = js + j * K;
+#pragma GCC unroll 6
+      for (int b = 0; b < K; ++b) {
+#pragma GCC unroll 6
+        for (int a = b; a < K; ++a) gram[a + b * K] += c[a] * c[b];
+      }
+    }
+  } else {
+    for (int b = 0; b < K; ++b) {
+      for (int a = b; a < K; ++a) gram[a + b * K] = dot(js + a * m, js + b * m, m);
+    }
+  }
   // sigma_k^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
   // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is k
+  double norm_inf = 0;
+  for (int a = 0; a < K; ++a) {
+    double row = 0;
+    for (int b = 0; b < K; ++b) row += std::abs(b <= a ? gram[a + b * K] : gram[b + a * K]);
+    norm_inf = std::max(norm_inf, row);
+  }
   const double c = std::max(params_.lambda0, kFastMinConditioning);
-  shifted_ = gram_;
-  shifted_.diagonal().array() -= c * gram_.cwiseAbs().rowwise().sum().maxCoeff();
-  if (shifted_llt_.compute(shifted_).info() != Eigen::Success) return false;
-  if (llt_.compute(gram_).info() != Eigen::Success) return false;
+  double shifted[K * K];
+  for (int i = 0; i < K * K; ++i) shifted[i] = gram[i];
+  for (int a = 0; a < K; ++a) shifted[a + a * K] -= c * norm_inf;
+  if (!cholesky_in_place<K>(shifted)) return false;
+  double* const l = gram;
+  if (!cholesky_in_place<K>(l)) return false;
   // w = sqrt(det G) = prod of L's diagonal
   double wk = 1;
-  for (Eigen::Index i = 0; i < k; ++i) wk *= llt_.matrixLLT()(i, i);
+  for (int i = 0; i < K; ++i) wk *= l[i + i * K];
   // damping by the manipulability ratio needs sigma_1: left to the SVD
-  if (wk / reference_with(m, k, wk) < params_.mu) return false;
-  reference_manipulability(m, k, wk);
+  if (wk / reference_with(m, K, wk) < params_.mu) return false;
+  reference_manipulability(m, K, wk);
   w = wk;
-  r = k;
+  r = K;
+  y_.resize(n);
+  double z[K];
   if (wide) {
     // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
-    small_ = xdot;
-    llt_.solveInPlace(small_);
-    y_.noalias() = js_.transpose() * small_;
+    for (int a = 0; a < K; ++a) z[a] = xdot[a];
+    cholesky_solve<K>(l, z);
+    for (Eigen::Index j = 0; j < n; ++j) y_(j) = dot(js + j * K, z, K);
     if (avoid) {
-      small_.noalias() = js_ * grad_;
-      llt_.solveInPlace(small_);
-      grad_.noalias() -= js_.transpose() * small_;
-      y_.noalias() -= params_.gradient_step_size * grad_;
+      for (int a = 0; a < K; ++a) z[a] = 0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        for (int a = 0; a < K; ++a) z[a] += js[a + j * K] * grad_(j);
+      }
+      cholesky_solve<K>(l, z);
+      const double step = params_.gradient_step_size;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        grad_(j) -= dot(js + j * K, z, K);
+        y_(j) -= step * grad_(j);
+      }
     }
   } else {
     // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so
     // there is no null space for joint-limit avoidance
-    small_.noalias() = js_.transpose() * xdot;
-    llt_.solveInPlace(small_);
-    y_ = small_;
+    for (int a = 0; a < K; ++a) z[a] = dot(js + a * m, xdot, m);
+    cholesky_solve<K>(l, z);
+    for (int a = 0; a < K; ++a) y_(a) = z[a];
   }
   return true;
 }
@@ -271,10 +405,26 @@ void SriController::decompose() {
   const bool wide = m <= n;
   const Eigen::Index k = wide ? m : n, len = wide ? n : m;
   if (w_.rows() != k) w_.setIdentity(k, k);
-  if (wide) g_.noalias() = js_.transpose() * w_;
-  else g_.noalias() = js_ * w_;
+  g_.resize(len, k);
   norm2_.resize(k);
-  for (Eigen::Index i = 0; i < k; ++i) norm2_(i) = g_.col(i).squaredNorm();
+  const double* js = js_.data();
+  for (Eigen::Index i = 0; i < k; ++i) {
+    double* gi = g_.col(i).data();
+    const double* wi = w_.col(i).data();
+    if (wide) {
+      // g_i = Js^T w_i: one dot product per DOF
+      for (Eigen::Index j = 0; j < n; ++j) gi[j] = dot(js + j * m, wi, m);
+    } else {
+      // g_i = Js w_i
+      for (Eigen::Index a = 0; a < m; ++a) gi[a] = 0;
+      for (Eigen::Index b = 0; b < n; ++b) {
+        const double x = wi[b];
+        const double* col = js + b * m;
+        for (Eigen::Index a = 0; a < m; ++a) gi[a] += col[a] * x;
+      }
+    }
+    norm2_(i) = dot(gi, gi, len);
+  }
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool rotated = false;
     for (Eigen::Index i = 0; i + 1 < k; ++i) {
@@ -330,18 +480,7 @@ void SriController::decompose() {
     return norm2_(x) > norm2_(y) || (norm2_(x) == norm2_(y) && x < y);
   });
   sigma_.resize(k);
-  u_.resize(m, k);
-  v_.resize(n, k);
-  // Js = U diag(sigma) V^T: U = W, V = G / sigma for A = Js; the other way round for A = Js^T
-  auto& rotations = wide ? u_ : v_;
-  auto& normalized = wide ? v_ : u_;
-  for (Eigen::Index i = 0; i < k; ++i) {
-    const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-    sigma_(i) = std::sqrt(norm2_(c));
-    rotations.col(i) = w_.col(c);
-    if (sigma_(i) > 0) normalized.col(i) = g_.col(c) / sigma_(i);
-    else normalized.col(i).setZero();
-  }
+  for (Eigen::Index i = 0; i < k; ++i) sigma_(i) = std::sqrt(norm2_(order_[static_cast<std::size_t>(i)]));
 }
 
 void joint_limit_gradient(const Eigen::Ref<const Eigen::VectorXd>& q, const SriJoints& joints,

@@ -91,15 +91,21 @@ class SriController {
 
  private:
   const SriResult& fail(SriStatus s, Eigen::Index n);
-  // js_ = u_ diag(sigma_) v_^T (thin, decreasing) by one-sided Jacobi rotations of the columns
+  // zero joint velocities and an Ok status: what a step with nothing to move returns
+  const SriResult& still(Eigen::Index n);
+  // js_ = U diag(sigma_) V^T (thin, decreasing) by one-sided Jacobi rotations of the columns
   // of js_^T w_ (js_ w_ with fewer DOFs than rows), w_ warm-started from the previous call
-  // (docs/controllers.md)
+  // (docs/controllers.md). U and V are left in w_ and g_, in the order order_
   void decompose();
   // the pseudo-inverse solution through the Cholesky factor of Js Js^T (or of Js^T Js with
   // fewer DOFs than rows), where that is exact and needs no damping: Js certainly well
   // conditioned (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
   // the SVD has to decide, with no state changed
   bool solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w, Eigen::Index& r);
+  // the same for a Gram matrix of K x K, K = min(m, n) known when compiling: the loops over it
+  // unroll
+  template <int K>
+  bool solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r);
   // w_ref after taking in w (forgotten first when the rows or the rank changed), without and
   // with keeping it
   double reference_with(Eigen::Index rows, Eigen::Index rank, double w) const;
@@ -114,27 +120,20 @@ class SriController {
   Eigen::Index last_rows_ = -1;  // J rows at the previous call; a change forgets w_ref
   Eigen::Index last_rank_ = -1;  // rank at the previous call; a change forgets w_ref
 
+  // the well-conditioned path's Gram matrix has k = min(m, n) <= this many rows (one end
+  // effector); larger ones go to the SVD
+  static constexpr int kFastMaxRows = 6;
+
   // scratch reused across calls
   Eigen::VectorXd scale_;     // n: column scale 1/sqrt(cost), 0 for inactive DOFs
   Eigen::MatrixXd js_;        // m x n: J diag(scale)
-  Eigen::MatrixXd u_;         // m x k, k = min(m, n): left singular vectors of js_
-  Eigen::MatrixXd v_;         // n x k: right singular vectors
   Eigen::VectorXd sigma_;     // k: singular values, decreasing
   Eigen::MatrixXd w_;         // k x k orthogonal, k = min(m, n): the rotations so far (U, or V when n < m)
-  Eigen::MatrixXd g_;         // n x m: js_^T w_ (m x n: js_ w_ when n < m), its columns made orthogonal
+  Eigen::MatrixXd g_;         // n x k: js_^T w_ (m x k: js_ w_ when n < m), its columns made orthogonal
   Eigen::VectorXd norm2_;     // k: squared norms of the columns of g_
-  // the well-conditioned path's k x k matrices, k = min(m, n) <= 6 (one end effector): no
-  // heap, and Eigen's small-matrix code
-  static constexpr int kFastMaxRows = 6;
-  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFastMaxRows, kFastMaxRows>;
-  SmallMatrix gram_;     // Js Js^T, or Js^T Js when n < m
-  SmallMatrix shifted_;  // gram_ - c |gram_|_inf I
-  Eigen::LLT<SmallMatrix> llt_, shifted_llt_;
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFastMaxRows, 1> small_;  // k
-  std::vector<Eigen::Index> order_;  // columns of g_ by decreasing norm
-  Eigen::VectorXd gain_;      // min(m, n): sigma_i / (sigma_i^2 + lambda)
-  Eigen::VectorXd tmp_m_;     // m
+  std::vector<Eigen::Index> order_;  // columns of g_ and w_ by decreasing norm
   Eigen::VectorXd tmp_k_;     // min(m, n)
+  Eigen::VectorXd tmp_m_;     // m
   Eigen::VectorXd y_;         // n: solution in weighted coordinates
   Eigen::VectorXd grad_;      // n: scale * grad H
   SriResult result_;

@@ -535,3 +535,87 @@ TEST(SriController, WarmStartedDecompositionStaysThePseudoInverse) {
 
 }  // namespace
 }  // namespace d2k
+
+namespace d2k {
+namespace {
+
+// the step docs/controllers.md defines, from Eigen's SVD of J (unit costs, first step so
+// rho = 1 and only the conditioning damps): rank, w, lambda and qdot, with the null-space term
+// -k (I - V_r V_r^T) grad H when grad is given
+struct ReferenceStep {
+  Eigen::VectorXd qdot;
+  double w = 1, lambda = 0;
+  int rank = 0;
+};
+
+ReferenceStep reference_step(const Eigen::MatrixXd& J, const Eigen::VectorXd& xdot, const SriParams& p,
+                             const Eigen::VectorXd* grad) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  ReferenceStep ref;
+  while (ref.rank < s.size() && s(ref.rank) > 1e-9 * s(0)) ++ref.rank;
+  const int r = ref.rank;
+  for (int i = 0; i < r; ++i) ref.w *= s(i);
+  const double t = (s(r - 1) / s(0)) * (s(r - 1) / s(0));
+  ref.lambda = t < p.lambda0 ? p.lambda0 * s(0) * s(0) * (1 - t / p.lambda0) * (1 - t / p.lambda0) : 0.0;
+  const Eigen::VectorXd gain = s.head(r).array() / (s.head(r).array().square() + ref.lambda);
+  const auto V = svd.matrixV().leftCols(r);
+  ref.qdot = V * gain.asDiagonal() * svd.matrixU().leftCols(r).transpose() * xdot;
+  if (grad) ref.qdot -= p.gradient_step_size * (*grad - V * (V.transpose() * *grad));
+  return ref;
+}
+
+// every shape from 1 x 1 to 12 x 12 (the Gram path's K = min(m, n) = 1..6 wide and tall, and
+// the SVD alone beyond), each well conditioned, close to a singularity (sigma_k / sigma_1 from
+// 1e-2 down to 1e-7: the certificate fails, the SVD damps) and rank deficient (J = A B through
+// fewer columns than min(m, n)), with joint-limit avoidance on: every solve equals Eigen's SVD
+// put through the documented rules
+TEST(SriController, EveryShapeMatchesEigensSvdWellConditionedNearSingularAndRankDeficient) {
+  SriParams p;  // avoidance on
+  int certified = 0, damped = 0, deficient = 0;
+  std::srand(11);
+  for (int m = 1; m <= 12; ++m) {
+    for (int n = 1; n <= 12; ++n) {
+      const int k = std::min(m, n);
+      for (int kind = 0; kind < 5; ++kind) {
+        Eigen::MatrixXd J;
+        if (kind < 4) {
+          // J = Q1 diag(s) Q2^T with s_k / s_1 = 1, 1e-2, 1e-4, 1e-7 for kind 0..3
+          const double ratio = kind == 0 ? 0.5 : kind == 3 ? 1e-7 : std::pow(1e-2, kind);
+          const Eigen::MatrixXd q1 = Eigen::MatrixXd::Random(m, m).householderQr().householderQ();
+          const Eigen::MatrixXd q2 = Eigen::MatrixXd::Random(n, n).householderQr().householderQ();
+          Eigen::MatrixXd s = Eigen::MatrixXd::Zero(m, n);
+          for (int i = 0; i < k; ++i) s(i, i) = 2.0 * std::pow(ratio, k == 1 ? 0.0 : i / (k - 1.0));
+          J = q1 * s * q2.transpose();
+        } else {
+          if (k == 1) continue;
+          J = Eigen::MatrixXd::Random(m, k - 1) * Eigen::MatrixXd::Random(k - 1, n);
+        }
+        const Eigen::VectorXd xdot = Eigen::VectorXd::Random(m);
+        const SriJoints joints = limited_joints(n, -1, 1);
+        const Eigen::VectorXd q = 0.95 * Eigen::VectorXd::Random(n);
+        Eigen::VectorXd grad(n);
+        joint_limit_gradient(q, joints, grad);
+        SriController c(p, joints);
+        const SriResult& r = c.solve(J, xdot, q);
+        ASSERT_TRUE(r.ok());
+        const bool avoid = grad.norm() > p.ignore_limit_thresh;
+        const ReferenceStep ref = reference_step(J, xdot, p, avoid ? &grad : nullptr);
+        const std::string where = std::to_string(m) + "x" + std::to_string(n) + " kind " + std::to_string(kind);
+        ASSERT_EQ(r.rank, ref.rank) << where;
+        EXPECT_NEAR(r.manipulability, ref.w, 1e-9 * ref.w) << where;
+        EXPECT_NEAR(r.lambda, ref.lambda, 1e-12 * J.squaredNorm()) << where;
+        EXPECT_LT((r.qdot - ref.qdot).norm(), 1e-9 * (1 + ref.qdot.norm())) << where;
+        certified += kind == 0 && k <= 6;
+        damped += r.lambda > 0;
+        deficient += r.rank < k;
+      }
+    }
+  }
+  EXPECT_GT(certified, 30);
+  EXPECT_GT(damped, 200);
+  EXPECT_GT(deficient, 100);
+}
+
+}  // namespace
+}  // namespace d2k

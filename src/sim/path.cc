@@ -201,14 +201,19 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
                 !frame->twist.angular.allFinite()))
     throw std::invalid_argument("path: the frame pose and velocity must be finite");
 
-  // the TCP in path coordinates (a world path is a relative path in a frame at rest)
-  const FrameMotion f = frame ? *frame : FrameMotion{};
+  // the TCP in path coordinates (a world path is a relative path in a frame at rest; it skips
+  // the frame's identity products, which change no digit)
+  const bool moving = frame.has_value();
+  const FrameMotion f = moving ? *frame : FrameMotion{};
   const Eigen::Matrix3d R = f.pose.linear();
+  auto into_path = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R.transpose() * v) : v; };
+  auto into_world = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R * v) : v; };
   const Eigen::Vector3d r = tcp.translation() - f.pose.translation();
   const Eigen::Vector3d frame_v = f.twist.linear + f.twist.angular.cross(r);  // frame velocity at the TCP
-  const Eigen::Vector3d p = R.transpose() * r;
-  const Eigen::Quaterniond q = Eigen::Quaterniond(R.transpose() * tcp.linear()).normalized();
-  const double speed = (R.transpose() * (tcp_velocity.linear - frame_v)).norm();
+  const Eigen::Vector3d p = into_path(r);
+  const Eigen::Quaterniond q =
+      (moving ? Eigen::Quaterniond(R.transpose() * tcp.linear()) : Eigen::Quaterniond(tcp.linear())).normalized();
+  const double speed = into_path(tcp_velocity.linear - frame_v).norm();
   if (!started_) {
     started_ = true;
     start_p_ = p;
@@ -309,14 +314,14 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
 
   // world command: the frame's own motion at the TCP plus the rotated relative command
   Twist out;
-  out.angular = f.twist.angular + R * cmd.angular;
+  out.angular = f.twist.angular + into_world(cmd.angular);
   if (spec_.link_path) {
     // the TCP velocity that gives the com that velocity relative to the TCP's frame:
     // c' - p' - w_tcp x (c - p) = link_v, with the frame at its measured motion
     const Eigen::Vector3d c_w = f.pose * f.com;
     out.linear = frame_v - (R * cmd.angular).cross(c_w - tcp.translation()) - R * link_v;
   } else {
-    out.linear = frame_v + R * cmd.linear;
+    out.linear = frame_v + into_world(cmd.linear);
   }
   return out;
 }
@@ -343,10 +348,12 @@ Eigen::Vector3d PathFollower::cross_track_error(const Eigen::Vector3d& pos,
 Eigen::Vector3d PathFollower::orientation_error(const Eigen::Quaterniond& q,
                                                 const std::optional<Pose>& frame) const {
   require_frame(frame.has_value());
-  const Eigen::Matrix3d R = frame ? Eigen::Matrix3d(frame->linear()) : Eigen::Matrix3d::Identity();
-  const Eigen::Quaterniond q_rel = Eigen::Quaterniond(R.transpose() * q.normalized().toRotationMatrix());
   const Segment s = segment();
-  return R * rotation_vector(q_rel, s.qa.slerp(progress_, s.qb));
+  const Eigen::Quaterniond target = s.qa.slerp(progress_, s.qb);
+  if (!frame) return rotation_vector(q.normalized(), target);
+  const Eigen::Matrix3d R = frame->linear();
+  const Eigen::Quaterniond q_rel = Eigen::Quaterniond(R.transpose() * q.normalized().toRotationMatrix());
+  return R * rotation_vector(q_rel, target);
 }
 
 }  // namespace d2k

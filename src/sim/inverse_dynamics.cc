@@ -1,7 +1,12 @@
-// Recursive Newton-Euler over a per-model plan (include/d2k/sim/inverse_dynamics.h). Spatial
-// vectors are MuJoCo's: motions [angular; linear], forces [torque; force], both in the world
-// frame about the centre of mass of the body's kinematic tree, inertias as d->cinert's ten
-// numbers (rotational inertia xx yy zz xy xz yz, mass times the centre-of-mass offset, mass).
+// Recursive Newton-Euler over a per-model plan (include/d2k/sim/inverse_dynamics.h), in
+// MuJoCo's frame: the world frame with its origin O at the centre of mass of the body's
+// kinematic tree; inertias as d->cinert's ten numbers (rotational inertia about O, xx yy zz
+// xy xz yz; h, mass times the centre of mass relative to O; mass), forces [torque about O;
+// force]. mj_rne's body force is I a + v x* (I v) with the spatial acceleration a; written
+// with u = a_linear + w x v, the acceleration of the body point at O, it is
+//   torque = J alpha + w x (J w) + h x u,   force = mass u + alpha x h + w x (w x h),
+// and u follows from the parent's as u + (w_before + w_after) x (cdof_linear qvel) for each
+// joint's run of dofs: the linear velocity is never needed, and fewer products are.
 #include "d2k/sim/inverse_dynamics.h"
 
 #include <algorithm>
@@ -9,45 +14,70 @@
 namespace d2k {
 namespace {
 
-constexpr int kBodyStride = 18;  // velocity, acceleration, force per body in the scratch
+// per body in the scratch: angular velocity, angular acceleration, u (3 each), force (6)
+constexpr int kBodyStride = 15;
+constexpr int kForce = 9;
 
-// out += vel x m, the product of two motions
-inline void add_motion_cross(const mjtNum* vel, const mjtNum* m, mjtNum* out) {
-  const mjtNum *w = vel, *v = vel + 3;
-  out[0] += w[1] * m[2] - w[2] * m[1];
-  out[1] += w[2] * m[0] - w[0] * m[2];
-  out[2] += w[0] * m[1] - w[1] * m[0];
-  out[3] += w[1] * m[5] - w[2] * m[4] + v[1] * m[2] - v[2] * m[1];
-  out[4] += w[2] * m[3] - w[0] * m[5] + v[2] * m[0] - v[0] * m[2];
-  out[5] += w[0] * m[4] - w[1] * m[3] + v[0] * m[1] - v[1] * m[0];
+inline void cross(const mjtNum* a, const mjtNum* b, mjtNum* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-// out += vel x* f, a motion acting on a force
-inline void add_force_cross(const mjtNum* vel, const mjtNum* f, mjtNum* out) {
-  const mjtNum *w = vel, *v = vel + 3;
-  out[0] += w[1] * f[2] - w[2] * f[1] + v[1] * f[5] - v[2] * f[4];
-  out[1] += w[2] * f[0] - w[0] * f[2] + v[2] * f[3] - v[0] * f[5];
-  out[2] += w[0] * f[1] - w[1] * f[0] + v[0] * f[4] - v[1] * f[3];
-  out[3] += w[1] * f[5] - w[2] * f[4];
-  out[4] += w[2] * f[3] - w[0] * f[5];
-  out[5] += w[0] * f[4] - w[1] * f[3];
-}
-
-// out = inertia m: rotational part J w + h x v, linear part mass v + w x h (h = mass times
-// the centre-of-mass offset)
-inline void inertia_times(const mjtNum* inertia, const mjtNum* m, mjtNum* out) {
-  const mjtNum *w = m, *v = m + 3, *h = inertia + 6;
-  const mjtNum mass = inertia[9];
-  out[0] = inertia[0] * w[0] + inertia[3] * w[1] + inertia[4] * w[2] + h[1] * v[2] - h[2] * v[1];
-  out[1] = inertia[3] * w[0] + inertia[1] * w[1] + inertia[5] * w[2] + h[2] * v[0] - h[0] * v[2];
-  out[2] = inertia[4] * w[0] + inertia[5] * w[1] + inertia[2] * w[2] + h[0] * v[1] - h[1] * v[0];
-  out[3] = mass * v[0] + w[1] * h[2] - w[2] * h[1];
-  out[4] = mass * v[1] + w[2] * h[0] - w[0] * h[2];
-  out[5] = mass * v[2] + w[0] * h[1] - w[1] * h[0];
+// out = J x for the symmetric rotational inertia J of cinert
+inline void rotational_inertia_times(const mjtNum* inertia, const mjtNum* x, mjtNum* out) {
+  out[0] = inertia[0] * x[0] + inertia[3] * x[1] + inertia[4] * x[2];
+  out[1] = inertia[3] * x[0] + inertia[1] * x[1] + inertia[5] * x[2];
+  out[2] = inertia[4] * x[0] + inertia[5] * x[1] + inertia[2] * x[2];
 }
 
 inline mjtNum dot6(const mjtNum* a, const mjtNum* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
+}
+
+// the force one body needs (not its subtree's), from its angular velocity w, angular
+// acceleration alpha and u, into out (6)
+inline void body_force(const mjtNum* inertia, const mjtNum* w, const mjtNum* alpha, const mjtNum* u, mjtNum* out) {
+  const mjtNum* h = inertia + 6;
+  const mjtNum mass = inertia[9];
+  mjtNum jw[3], jalpha[3], spin[3], lever[3], turn[3], wh[3], whirl[3];
+  rotational_inertia_times(inertia, w, jw);
+  rotational_inertia_times(inertia, alpha, jalpha);
+  cross(w, jw, spin);
+  cross(h, u, lever);
+  cross(alpha, h, turn);
+  cross(w, h, wh);
+  cross(w, wh, whirl);
+  for (int k = 0; k < 3; ++k) {
+    out[k] = jalpha[k] + spin[k] + lever[k];
+    out[3 + k] = mass * u[k] + turn[k] + whirl[k];
+  }
+}
+
+// one joint's run of count dofs (cdof, qvel at its first) moves the body on: w gains
+// cdof_angular qvel, alpha w_before x that, u (w_before + w_after) x (cdof_linear qvel)
+inline void add_run(const mjtNum* c, const mjtNum* qv, int count, mjtNum* w, mjtNum* alpha, mjtNum* u) {
+  mjtNum add[6];  // cdof qvel over the run
+  for (int k = 0; k < 6; ++k) add[k] = c[k] * qv[0];
+  for (int n = 1; n < count; ++n)
+    for (int k = 0; k < 6; ++k) add[k] += c[6 * n + k] * qv[n];
+  mjtNum both[3], turn[3], carry[3];  // w before plus after; the products
+  for (int k = 0; k < 3; ++k) both[k] = w[k] + w[k] + add[k];
+  cross(w, add, turn);
+  cross(both, add + 3, carry);
+  for (int k = 0; k < 3; ++k) {
+    alpha[k] += turn[k];
+    u[k] += carry[k];
+    w[k] += add[k];
+  }
+}
+
+// one dof's acceleration qacc along its cdof c
+inline void add_acceleration(const mjtNum* c, mjtNum qacc, mjtNum* alpha, mjtNum* u) {
+  for (int k = 0; k < 3; ++k) {
+    alpha[k] += c[k] * qacc;
+    u[k] += c[3 + k] * qacc;
+  }
 }
 
 }  // namespace
@@ -96,48 +126,42 @@ void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjDa
   // the world is at rest and accelerates against gravity, which so reaches every body
   std::fill(s, s + kBodyStride, 0.0);
   if (!(m->opt.disableflags & mjDSBL_GRAVITY)) {
-    for (int k = 0; k < 3; ++k) s[9 + k] = -m->opt.gravity[k];
+    for (int k = 0; k < 3; ++k) s[6 + k] = -m->opt.gravity[k];
   }
-  // outward: velocity and acceleration from the parent's, then the force the body needs.
-  // The body's vectors are local arrays (no aliasing with the scratch), stored once.
+  // outward: motion from the parent's, then the force the body needs
   for (const BodyRecursion& b : plan.bodies) {
     const mjtNum* parent = s + kBodyStride * b.parent;
-    mjtNum vel[6], acc[6];
-    for (int k = 0; k < 6; ++k) {
-      vel[k] = parent[k];
-      acc[k] = parent[6 + k];
+    mjtNum w[3], alpha[3], u[3];
+    for (int k = 0; k < 3; ++k) {
+      w[k] = parent[k];
+      alpha[k] = parent[3 + k];
+      u[k] = parent[6 + k];
     }
-    for (int r = b.motion_begin; r < b.motion_end; ++r) {
-      const JointMotion jm = plan.motions[r];
-      const mjtNum* c = cdof + 6 * jm.dof;
-      const mjtNum* qv = qvel + jm.dof;
-      mjtNum add[6];
-      for (int k = 0; k < 6; ++k) add[k] = c[k] * qv[0];
-      for (int n = 1; n < jm.count; ++n)
-        for (int k = 0; k < 6; ++k) add[k] += c[6 * n + k] * qv[n];
-      add_motion_cross(vel, add, acc);
-      for (int k = 0; k < 6; ++k) vel[k] += add[k];
+    if (b.dof_end - b.dof_begin == 1) {
+      // one hinge or slide, most bodies: the same, with the counts known
+      add_run(cdof + 6 * b.dof_begin, qvel + b.dof_begin, 1, w, alpha, u);
+      add_acceleration(cdof + 6 * b.dof_begin, qacc[b.dof_begin], alpha, u);
+    } else {
+      for (int r = b.motion_begin; r < b.motion_end; ++r) {
+        const JointMotion jm = plan.motions[r];
+        add_run(cdof + 6 * jm.dof, qvel + jm.dof, jm.count, w, alpha, u);
+      }
+      for (int j = b.dof_begin; j < b.dof_end; ++j) add_acceleration(cdof + 6 * j, qacc[j], alpha, u);
     }
-    for (int j = b.dof_begin; j < b.dof_end; ++j)
-      for (int k = 0; k < 6; ++k) acc[k] += cdof[6 * j + k] * qacc[j];
-    const mjtNum* inertia = d->cinert + 10 * b.body;
-    mjtNum momentum[6], force[6];
-    inertia_times(inertia, vel, momentum);
-    inertia_times(inertia, acc, force);
-    add_force_cross(vel, momentum, force);
     mjtNum* out = s + kBodyStride * b.body;
-    for (int k = 0; k < 6; ++k) {
-      out[k] = vel[k];
-      out[6 + k] = acc[k];
-      out[12 + k] = force[k];
+    for (int k = 0; k < 3; ++k) {
+      out[k] = w[k];
+      out[3 + k] = alpha[k];
+      out[6 + k] = u[k];
     }
+    body_force(d->cinert + 10 * b.body, w, alpha, u, out + kForce);
   }
   // inward: each body carries its subtree's force, which its dofs take up
   for (auto b = plan.bodies.rbegin(); b != plan.bodies.rend(); ++b) {
-    const mjtNum* force = s + kBodyStride * b->body + 12;
+    const mjtNum* force = s + kBodyStride * b->body + kForce;
     for (int j = b->dof_begin; j < b->dof_end; ++j) efforts[j] = dot6(cdof + 6 * j, force);
     if (b->parent == 0) continue;
-    mjtNum* parent_force = s + kBodyStride * b->parent + 12;
+    mjtNum* parent_force = s + kBodyStride * b->parent + kForce;
     for (int k = 0; k < 6; ++k) parent_force[k] += force[k];
   }
 }

@@ -3,9 +3,8 @@
 // terms), in MuJoCo's conventions (motions and forces in the world frame about each tree's
 // centre of mass, d->cdof and d->cinert from mj_comPos), at a fraction of its cost. MuJoCo's
 // generic loops spend most of their time on calls and loop control for 6-vectors; here one
-// pass over a per-model plan does velocities, accelerations and body forces together, and
-// cdof_dot is never formed: a joint's dofs add (cvel x cdof) qvel = cvel x (cdof qvel) with
-// the body velocity they are crossed with in mj_comVel.
+// pass over a per-model plan does velocities, accelerations and body forces together, cdof_dot
+// is never formed, and the body forces are written in fewer products (src/sim/inverse_dynamics.cc).
 //
 // Unlike mj_comVel, nothing is written to mjData: d->cvel and d->cdof_dot keep what they had
 // (code that reads them, such as mj_objectVelocity, still needs mj_comVel first).
@@ -42,7 +41,9 @@ struct InverseDynamicsPlan {
 
 // per-body working space of joint_efforts, sized once per model
 struct InverseDynamicsScratch {
-  std::vector<mjtNum> body;  // nbody x 18: velocity, acceleration, force (6 each, [angular; linear])
+  // nbody x 15: angular velocity (rad/s), angular acceleration (rad/s^2), acceleration of the
+  // body point at the tree's centre of mass (m/s^2), force ([N m; N])
+  std::vector<mjtNum> body;
 };
 
 InverseDynamicsPlan plan_inverse_dynamics(const mjModel* m);

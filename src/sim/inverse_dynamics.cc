@@ -10,13 +10,37 @@
 #include "d2k/sim/inverse_dynamics.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace d2k {
 namespace {
 
-// per body in the scratch: angular velocity, angular acceleration, u (3 each), force (6)
-constexpr int kBodyStride = 15;
-constexpr int kForce = 9;
+// two doubles in one SSE2 register (x86-64's baseline): two 3-vectors worked on together, a
+// pair of numbers per component
+typedef mjtNum Lanes __attribute__((vector_size(16)));
+
+// the scratch's doubles as lanes and back (memcpy: no alignment or aliasing assumed)
+inline Lanes load(const mjtNum* p) {
+  Lanes x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+inline void store(mjtNum* p, Lanes x) { std::memcpy(p, &x, sizeof x); }
+
+// per body in the scratch: pairs (alpha_k, u_k) for k = 0..2, pairs (torque_k, force_k), then
+// the angular velocity w
+constexpr int kBodyStride = 16;
+constexpr int kForce = 6;
+constexpr int kSpin = 12;
+
+inline Lanes pair(mjtNum low, mjtNum high) { return Lanes{low, high}; }
+
+// lane by lane, out = a x b
+inline void cross(const Lanes* a, const Lanes* b, Lanes* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
 
 inline void cross(const mjtNum* a, const mjtNum* b, mjtNum* out) {
   out[0] = a[1] * b[2] - a[2] * b[1];
@@ -24,59 +48,53 @@ inline void cross(const mjtNum* a, const mjtNum* b, mjtNum* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-// out = J x for the symmetric rotational inertia J of cinert
-inline void rotational_inertia_times(const mjtNum* inertia, const mjtNum* x, mjtNum* out) {
-  out[0] = inertia[0] * x[0] + inertia[3] * x[1] + inertia[4] * x[2];
-  out[1] = inertia[3] * x[0] + inertia[1] * x[1] + inertia[5] * x[2];
-  out[2] = inertia[4] * x[0] + inertia[5] * x[1] + inertia[2] * x[2];
-}
-
-inline mjtNum dot6(const mjtNum* a, const mjtNum* b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
-}
-
-// the force one body needs (not its subtree's), from its angular velocity w, angular
-// acceleration alpha and u, into out (6)
-inline void body_force(const mjtNum* inertia, const mjtNum* w, const mjtNum* alpha, const mjtNum* u, mjtNum* out) {
-  const mjtNum* h = inertia + 6;
-  const mjtNum mass = inertia[9];
-  mjtNum jw[3], jalpha[3], spin[3], lever[3], turn[3], wh[3], whirl[3];
-  rotational_inertia_times(inertia, w, jw);
-  rotational_inertia_times(inertia, alpha, jalpha);
-  cross(w, jw, spin);
-  cross(h, u, lever);
-  cross(alpha, h, turn);
-  cross(w, h, wh);
-  cross(w, wh, whirl);
-  for (int k = 0; k < 3; ++k) {
-    out[k] = jalpha[k] + spin[k] + lever[k];
-    out[3 + k] = mass * u[k] + turn[k] + whirl[k];
-  }
-}
-
 // one joint's run of count dofs (cdof, qvel at its first) moves the body on: w gains
 // cdof_angular qvel, alpha w_before x that, u (w_before + w_after) x (cdof_linear qvel)
-inline void add_run(const mjtNum* c, const mjtNum* qv, int count, mjtNum* w, mjtNum* alpha, mjtNum* u) {
-  mjtNum add[6];  // cdof qvel over the run
-  for (int k = 0; k < 6; ++k) add[k] = c[k] * qv[0];
+inline void add_run(const mjtNum* c, const mjtNum* qv, int count, mjtNum* w, Lanes* alpha_u) {
+  Lanes add[3];  // (cdof_angular, cdof_linear) qvel over the run
+  for (int k = 0; k < 3; ++k) add[k] = pair(c[k], c[3 + k]) * qv[0];
   for (int n = 1; n < count; ++n)
-    for (int k = 0; k < 6; ++k) add[k] += c[6 * n + k] * qv[n];
-  mjtNum both[3], turn[3], carry[3];  // w before plus after; the products
-  for (int k = 0; k < 3; ++k) both[k] = w[k] + w[k] + add[k];
-  cross(w, add, turn);
-  cross(both, add + 3, carry);
+    for (int k = 0; k < 3; ++k) add[k] += pair(c[6 * n + k], c[6 * n + 3 + k]) * qv[n];
+  Lanes left[3], products[3];  // (w_before, w_before + w_after); then crossed with add
+  for (int k = 0; k < 3; ++k) left[k] = pair(w[k], w[k] + w[k] + add[k][0]);
+  cross(left, add, products);
   for (int k = 0; k < 3; ++k) {
-    alpha[k] += turn[k];
-    u[k] += carry[k];
-    w[k] += add[k];
+    alpha_u[k] += products[k];
+    w[k] += add[k][0];
   }
 }
 
 // one dof's acceleration qacc along its cdof c
-inline void add_acceleration(const mjtNum* c, mjtNum qacc, mjtNum* alpha, mjtNum* u) {
+inline void add_acceleration(const mjtNum* c, mjtNum qacc, Lanes* alpha_u) {
+  for (int k = 0; k < 3; ++k) alpha_u[k] += pair(c[k], c[3 + k]) * qacc;
+}
+
+// the force one body needs (not its subtree's) from w and (alpha, u), as pairs (torque_k,
+// force_k) into out
+inline void body_force(const mjtNum* inertia, const mjtNum* w, const Lanes* alpha_u, Lanes* out) {
+  const mjtNum* h = inertia + 6;
+  const mjtNum mass = inertia[9];
+  // (J w, J alpha)
+  Lanes w_alpha[3], j[3];
+  for (int k = 0; k < 3; ++k) w_alpha[k] = pair(w[k], alpha_u[k][0]);
+  j[0] = inertia[0] * w_alpha[0] + inertia[3] * w_alpha[1] + inertia[4] * w_alpha[2];
+  j[1] = inertia[3] * w_alpha[0] + inertia[1] * w_alpha[1] + inertia[5] * w_alpha[2];
+  j[2] = inertia[4] * w_alpha[0] + inertia[5] * w_alpha[1] + inertia[2] * w_alpha[2];
+  // (w x J w, w x h) and (h x alpha, h x u)
+  Lanes ww[3], jw_h[3], hh[3], spin_wh[3], h_alpha_u[3];
   for (int k = 0; k < 3; ++k) {
-    alpha[k] += c[k] * qacc;
-    u[k] += c[3 + k] * qacc;
+    ww[k] = pair(w[k], w[k]);
+    jw_h[k] = pair(j[k][0], h[k]);
+    hh[k] = pair(h[k], h[k]);
+  }
+  cross(ww, jw_h, spin_wh);
+  cross(hh, alpha_u, h_alpha_u);
+  const mjtNum wh[3] = {spin_wh[0][1], spin_wh[1][1], spin_wh[2][1]};
+  mjtNum whirl[3];
+  cross(w, wh, whirl);
+  for (int k = 0; k < 3; ++k) {
+    out[k] = pair(j[k][1] + spin_wh[k][0] + h_alpha_u[k][1],
+                  mass * alpha_u[k][1] - h_alpha_u[k][0] + whirl[k]);
   }
 }
 
@@ -126,43 +144,46 @@ void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjDa
   // the world is at rest and accelerates against gravity, which so reaches every body
   std::fill(s, s + kBodyStride, 0.0);
   if (!(m->opt.disableflags & mjDSBL_GRAVITY)) {
-    for (int k = 0; k < 3; ++k) s[6 + k] = -m->opt.gravity[k];
+    for (int k = 0; k < 3; ++k) s[2 * k + 1] = -m->opt.gravity[k];
   }
   // outward: motion from the parent's, then the force the body needs
   for (const BodyRecursion& b : plan.bodies) {
     const mjtNum* parent = s + kBodyStride * b.parent;
-    mjtNum w[3], alpha[3], u[3];
-    for (int k = 0; k < 3; ++k) {
-      w[k] = parent[k];
-      alpha[k] = parent[3 + k];
-      u[k] = parent[6 + k];
-    }
+    mjtNum w[3] = {parent[kSpin], parent[kSpin + 1], parent[kSpin + 2]};
+    Lanes alpha_u[3];
+    for (int k = 0; k < 3; ++k) alpha_u[k] = load(parent + 2 * k);
     if (b.dof_end - b.dof_begin == 1) {
       // one hinge or slide, most bodies: the same, with the counts known
-      add_run(cdof + 6 * b.dof_begin, qvel + b.dof_begin, 1, w, alpha, u);
-      add_acceleration(cdof + 6 * b.dof_begin, qacc[b.dof_begin], alpha, u);
+      add_run(cdof + 6 * b.dof_begin, qvel + b.dof_begin, 1, w, alpha_u);
+      add_acceleration(cdof + 6 * b.dof_begin, qacc[b.dof_begin], alpha_u);
     } else {
       for (int r = b.motion_begin; r < b.motion_end; ++r) {
         const JointMotion jm = plan.motions[r];
-        add_run(cdof + 6 * jm.dof, qvel + jm.dof, jm.count, w, alpha, u);
+        add_run(cdof + 6 * jm.dof, qvel + jm.dof, jm.count, w, alpha_u);
       }
-      for (int j = b.dof_begin; j < b.dof_end; ++j) add_acceleration(cdof + 6 * j, qacc[j], alpha, u);
+      for (int j = b.dof_begin; j < b.dof_end; ++j) add_acceleration(cdof + 6 * j, qacc[j], alpha_u);
     }
     mjtNum* out = s + kBodyStride * b.body;
+    Lanes force[3];
+    body_force(d->cinert + 10 * b.body, w, alpha_u, force);
     for (int k = 0; k < 3; ++k) {
-      out[k] = w[k];
-      out[3 + k] = alpha[k];
-      out[6 + k] = u[k];
+      store(out + 2 * k, alpha_u[k]);
+      store(out + kForce + 2 * k, force[k]);
+      out[kSpin + k] = w[k];
     }
-    body_force(d->cinert + 10 * b.body, w, alpha, u, out + kForce);
   }
   // inward: each body carries its subtree's force, which its dofs take up
   for (auto b = plan.bodies.rbegin(); b != plan.bodies.rend(); ++b) {
-    const mjtNum* force = s + kBodyStride * b->body + kForce;
-    for (int j = b->dof_begin; j < b->dof_end; ++j) efforts[j] = dot6(cdof + 6 * j, force);
+    const mjtNum* f = s + kBodyStride * b->body + kForce;
+    const Lanes force[3] = {load(f), load(f + 2), load(f + 4)};
+    for (int j = b->dof_begin; j < b->dof_end; ++j) {
+      const mjtNum* c = cdof + 6 * j;
+      const Lanes sum = pair(c[0], c[3]) * force[0] + pair(c[1], c[4]) * force[1] + pair(c[2], c[5]) * force[2];
+      efforts[j] = sum[0] + sum[1];
+    }
     if (b->parent == 0) continue;
     mjtNum* parent_force = s + kBodyStride * b->parent + kForce;
-    for (int k = 0; k < 6; ++k) parent_force[k] += force[k];
+    for (int k = 0; k < 3; ++k) store(parent_force + 2 * k, load(parent_force + 2 * k) + force[k]);
   }
 }
 

@@ -9,7 +9,6 @@
 // joint's run of dofs: the linear velocity is never needed, and fewer products are.
 #include "d2k/sim/inverse_dynamics.h"
 
-#include <algorithm>
 #include <cstring>
 
 namespace d2k {
@@ -32,6 +31,9 @@ inline void store(mjtNum* p, Lanes x) { std::memcpy(p, &x, sizeof x); }
 constexpr int kBodyStride = 16;
 constexpr int kForce = 6;
 constexpr int kSpin = 12;
+
+// a body's part of the scratch (bodies are never negative: unsigned saves a sign extension)
+inline mjtNum* state(mjtNum* s, int body) { return s + kBodyStride * static_cast<unsigned>(body); }
 
 inline Lanes pair(mjtNum low, mjtNum high) { return Lanes{low, high}; }
 
@@ -137,18 +139,28 @@ InverseDynamicsScratch make_inverse_dynamics_scratch(const mjModel* m) {
   return {std::vector<mjtNum>(static_cast<size_t>(kBodyStride) * m->nbody, 0.0)};
 }
 
+// On x86-64 the baseline (SSE2) has two-operand arithmetic only, and its register copies are a
+// fifth of this function: AVX's three-operand forms take it from 1.9 k to 1.5 k instructions a
+// step on arm_path. The loader picks the clone for the CPU; without FMA both do the same IEEE
+// operations in the same order, so the efforts agree to the bit.
+#if defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
 void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjData* d, const mjtNum* qvel,
                    const mjtNum* qacc, InverseDynamicsScratch& scratch, mjtNum* efforts) {
   mjtNum* const s = scratch.body.data();
   const mjtNum* const cdof = d->cdof;
-  // the world is at rest and accelerates against gravity, which so reaches every body
-  std::fill(s, s + kBodyStride, 0.0);
-  if (!(m->opt.disableflags & mjDSBL_GRAVITY)) {
-    for (int k = 0; k < 3; ++k) s[2 * k + 1] = -m->opt.gravity[k];
+  // the world is at rest and accelerates against gravity, which so reaches every body (its
+  // force is never read)
+  const bool gravity = !(m->opt.disableflags & mjDSBL_GRAVITY);
+  for (int k = 0; k < 3; ++k) {
+    s[2 * k] = 0;
+    s[2 * k + 1] = gravity ? -m->opt.gravity[k] : 0;
+    s[kSpin + k] = 0;
   }
   // outward: motion from the parent's, then the force the body needs
   for (const BodyRecursion& b : plan.bodies) {
-    const mjtNum* parent = s + kBodyStride * b.parent;
+    const mjtNum* parent = state(s, b.parent);
     mjtNum w[3] = {parent[kSpin], parent[kSpin + 1], parent[kSpin + 2]};
     Lanes alpha_u[3];
     for (int k = 0; k < 3; ++k) alpha_u[k] = load(parent + 2 * k);
@@ -163,7 +175,7 @@ void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjDa
       }
       for (int j = b.dof_begin; j < b.dof_end; ++j) add_acceleration(cdof + 6 * j, qacc[j], alpha_u);
     }
-    mjtNum* out = s + kBodyStride * b.body;
+    mjtNum* out = state(s, b.body);
     Lanes force[3];
     body_force(d->cinert + 10 * b.body, w, alpha_u, force);
     for (int k = 0; k < 3; ++k) {
@@ -174,7 +186,7 @@ void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjDa
   }
   // inward: each body carries its subtree's force, which its dofs take up
   for (auto b = plan.bodies.rbegin(); b != plan.bodies.rend(); ++b) {
-    const mjtNum* f = s + kBodyStride * b->body + kForce;
+    const mjtNum* f = state(s, b->body) + kForce;
     const Lanes force[3] = {load(f), load(f + 2), load(f + 4)};
     for (int j = b->dof_begin; j < b->dof_end; ++j) {
       const mjtNum* c = cdof + 6 * j;
@@ -182,7 +194,7 @@ void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjDa
       efforts[j] = sum[0] + sum[1];
     }
     if (b->parent == 0) continue;
-    mjtNum* parent_force = s + kBodyStride * b->parent + kForce;
+    mjtNum* parent_force = state(s, b->parent) + kForce;
     for (int k = 0; k < 3; ++k) store(parent_force + 2 * k, load(parent_force + 2 * k) + force[k]);
   }
 }

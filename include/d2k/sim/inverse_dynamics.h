@@ -41,8 +41,9 @@ struct InverseDynamicsPlan {
 
 // per-body working space of joint_efforts, sized once per model
 struct InverseDynamicsScratch {
-  // nbody x 15: angular velocity (rad/s), angular acceleration (rad/s^2), acceleration of the
-  // body point at the tree's centre of mass (m/s^2), force ([N m; N])
+  // nbody x 16, per body: pairs (angular acceleration rad/s^2, acceleration m/s^2 of the body
+  // point at the tree's centre of mass) for x, y, z; pairs (torque N m, force N) for x, y, z;
+  // angular velocity (rad/s, 3); one unused
   std::vector<mjtNum> body;
 };
 

@@ -1,13 +1,112 @@
-// The body pass of MuJoCo 2.2.2's mj_kinematics (engine_core_smooth.c), with MuJoCo's own
-// vector functions in MuJoCo's order so that every result is the same double.
+// The body pass of MuJoCo 2.2.2's mj_kinematics (engine_core_smooth.c). Every product below is
+// written in the order MuJoCo's vector functions (engine_util_spatial.c, engine_util_blas.c)
+// take, so that each result is the same double (tests/sim/kinematics_test.cc holds them equal
+// bit for bit); inline, so a body costs its arithmetic rather than twenty library calls.
 #include "d2k/sim/kinematics.h"
+
+#include <cmath>
 
 namespace d2k {
 namespace {
 
-void set_identity(mjtNum* mat) {
-  mju_zero(mat, 9);
-  mat[0] = mat[4] = mat[8] = 1;
+bool is_unit_quat(const mjtNum* q) { return q[0] == 1 && q[1] == 0 && q[2] == 0 && q[3] == 0; }
+
+// res = R v (R row-major)
+inline void rotate_by_mat(mjtNum* res, const mjtNum* R, const mjtNum* v) {
+  const mjtNum x = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
+  const mjtNum y = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
+  const mjtNum z = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
+  res[0] = x;
+  res[1] = y;
+  res[2] = z;
+}
+
+// res = v turned by the unit quaternion q: v + 2 q_xyz x (q_w v + q_xyz x v)
+inline void rotate_by_quat(mjtNum* res, const mjtNum* q, const mjtNum* v) {
+  if (is_unit_quat(q)) {
+    res[0] = v[0];
+    res[1] = v[1];
+    res[2] = v[2];
+    return;
+  }
+  const mjtNum t0 = q[0] * v[0] + q[2] * v[2] - q[3] * v[1];
+  const mjtNum t1 = q[0] * v[1] + q[3] * v[0] - q[1] * v[2];
+  const mjtNum t2 = q[0] * v[2] + q[1] * v[1] - q[2] * v[0];
+  res[0] = v[0] + 2 * (q[2] * t2 - q[3] * t1);
+  res[1] = v[1] + 2 * (q[3] * t0 - q[1] * t2);
+  res[2] = v[2] + 2 * (q[1] * t1 - q[2] * t0);
+}
+
+// res = a b (res may not be a or b)
+inline void quat_product(mjtNum* res, const mjtNum* a, const mjtNum* b) {
+  res[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  res[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  res[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  res[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+// the row-major rotation matrix of the unit quaternion q
+inline void quat_to_mat(mjtNum* R, const mjtNum* q) {
+  if (is_unit_quat(q)) {
+    for (int k = 0; k < 9; ++k) R[k] = k % 4 == 0;
+    return;
+  }
+  const mjtNum ww = q[0] * q[0], wx = q[0] * q[1], wy = q[0] * q[2], wz = q[0] * q[3];
+  const mjtNum xx = q[1] * q[1], xy = q[1] * q[2], xz = q[1] * q[3];
+  const mjtNum yy = q[2] * q[2], yz = q[2] * q[3], zz = q[3] * q[3];
+  R[0] = ww + xx - yy - zz;
+  R[4] = ww - xx + yy - zz;
+  R[8] = ww - xx - yy + zz;
+  R[1] = 2 * (xy - wz);
+  R[2] = 2 * (xz + wy);
+  R[3] = 2 * (xy + wz);
+  R[5] = 2 * (yz - wx);
+  R[6] = 2 * (xz - wy);
+  R[7] = 2 * (yz + wx);
+}
+
+// q scaled to unit length; the unit quaternion when it is (almost) zero
+inline void normalize_quat(mjtNum* q) {
+  const mjtNum norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (norm < mjMINVAL) {
+    q[0] = 1;
+    q[1] = q[2] = q[3] = 0;
+    return;
+  }
+  const mjtNum inverse = 1 / norm;
+  for (int k = 0; k < 4; ++k) q[k] *= inverse;
+}
+
+// the turn by angle about the unit axis
+inline void axis_angle_quat(mjtNum* q, const mjtNum* axis, mjtNum angle) {
+  if (angle == 0) {
+    q[0] = 1;
+    q[1] = q[2] = q[3] = 0;
+    return;
+  }
+  const mjtNum s = std::sin(angle * 0.5);
+  q[0] = std::cos(angle * 0.5);
+  q[1] = axis[0] * s;
+  q[2] = axis[1] * s;
+  q[3] = axis[2] * s;
+}
+
+// a frame fixed in body b at (pos, quat), in the world (mj_local2Global): sameframe 1 is the
+// body's frame, 2 its inertial frame
+inline void place_in_body(const mjData* d, int b, mjtByte sameframe, const mjtNum* pos, const mjtNum* quat, mjtNum* xpos,
+                          mjtNum* xmat) {
+  if (sameframe == 0) {
+    rotate_by_mat(xpos, d->xmat + 9 * b, pos);
+    for (int k = 0; k < 3; ++k) xpos[k] += d->xpos[3 * b + k];
+    mjtNum q[4];
+    quat_product(q, d->xquat + 4 * b, quat);
+    quat_to_mat(xmat, q);
+    return;
+  }
+  const mjtNum* p = sameframe == 1 ? d->xpos + 3 * b : d->xipos + 3 * b;
+  const mjtNum* R = sameframe == 1 ? d->xmat + 9 * b : d->ximat + 9 * b;
+  for (int k = 0; k < 3; ++k) xpos[k] = p[k];
+  for (int k = 0; k < 9; ++k) xmat[k] = R[k];
 }
 
 // the frame of body b from its parent's frame and its joints
@@ -17,9 +116,8 @@ void place_body(const mjModel* m, mjData* d, int b) {
   if (m->body_jntnum[b] == 1 && m->jnt_type[first] == mjJNT_FREE) {
     // a free body's frame is its qpos; its joint has the world's z axis through the origin
     const mjtNum* q = d->qpos + m->jnt_qposadr[first];
-    mju_copy3(pos, q);
-    mju_copy4(quat, q + 3);
-    mju_copy3(d->xanchor + 3 * first, pos);
+    for (int k = 0; k < 3; ++k) pos[k] = d->xanchor[3 * first + k] = q[k];
+    for (int k = 0; k < 4; ++k) quat[k] = q[3 + k];
     mjtNum* axis = d->xaxis + 3 * first;
     axis[0] = axis[1] = 0;
     axis[2] = 1;
@@ -28,41 +126,54 @@ void place_body(const mjModel* m, mjData* d, int b) {
     const int parent = m->body_parentid[b], mocap = m->body_mocapid[b];
     const mjtNum* offset = mocap >= 0 ? d->mocap_pos + 3 * mocap : m->body_pos + 3 * b;
     const mjtNum* turn = mocap >= 0 ? d->mocap_quat + 4 * mocap : m->body_quat + 4 * b;
-    mjtNum rotated[3];
-    mju_rotVecMat(rotated, offset, d->xmat + 9 * parent);
-    mju_add3(pos, d->xpos + 3 * parent, rotated);
-    mju_mulQuat(quat, d->xquat + 4 * parent, turn);
+    rotate_by_mat(pos, d->xmat + 9 * parent, offset);
+    for (int k = 0; k < 3; ++k) pos[k] += d->xpos[3 * parent + k];
+    quat_product(quat, d->xquat + 4 * parent, turn);
     // then each joint in turn, about its anchor
     for (int j = first; j < first + m->body_jntnum[b]; ++j) {
       const int adr = m->jnt_qposadr[j], type = m->jnt_type[j];
-      mjtNum axis[3], anchor[3];
-      mju_rotVecQuat(axis, m->jnt_axis + 3 * j, quat);
-      mju_rotVecQuat(anchor, m->jnt_pos + 3 * j, quat);
-      mju_addTo3(anchor, pos);
+      mjtNum* axis = d->xaxis + 3 * j;
+      mjtNum* anchor = d->xanchor + 3 * j;
+      const mjtNum* at = m->jnt_pos + 3 * j;  // the anchor in the body frame
+      // (most joints sit at their body's origin: turning a zero vector gives +0, and adding
+      // +0 is all that is left of the sums below, -0 becoming +0 as it does in MuJoCo's)
+      const bool centred = at[0] == 0 && at[1] == 0 && at[2] == 0;
+      rotate_by_quat(axis, quat, m->jnt_axis + 3 * j);
+      if (centred) {
+        for (int k = 0; k < 3; ++k) anchor[k] = pos[k] + 0.0;
+      } else {
+        rotate_by_quat(anchor, quat, at);
+        for (int k = 0; k < 3; ++k) anchor[k] += pos[k];
+      }
       if (type == mjJNT_SLIDE) {
-        mju_addToScl3(pos, axis, d->qpos[adr] - m->qpos0[adr]);
+        const mjtNum shift = d->qpos[adr] - m->qpos0[adr];
+        for (int k = 0; k < 3; ++k) pos[k] += axis[k] * shift;
       } else if (type == mjJNT_BALL || type == mjJNT_HINGE) {
         mjtNum local[4], turned[4];
-        if (type == mjJNT_BALL) mju_copy4(local, d->qpos + adr);
-        else mju_axisAngle2Quat(local, m->jnt_axis + 3 * j, d->qpos[adr] - m->qpos0[adr]);
-        mju_mulQuat(turned, quat, local);
-        mju_copy4(quat, turned);
+        if (type == mjJNT_BALL) {
+          for (int k = 0; k < 4; ++k) local[k] = d->qpos[adr + k];
+        } else {
+          axis_angle_quat(local, m->jnt_axis + 3 * j, d->qpos[adr] - m->qpos0[adr]);
+        }
+        quat_product(turned, quat, local);
+        for (int k = 0; k < 4; ++k) quat[k] = turned[k];
         // keep the anchor where it was: the body turned about it, not about its origin
-        mjtNum to_anchor[3], arm[3];
-        mju_sub3(to_anchor, anchor, pos);
-        mju_rotVecQuat(arm, m->jnt_pos + 3 * j, quat);
-        for (int k = 0; k < 3; ++k) pos[k] += to_anchor[k] - arm[k];
+        if (centred) {
+          for (int k = 0; k < 3; ++k) pos[k] += 0.0;
+        } else {
+          mjtNum arm[3];
+          rotate_by_quat(arm, quat, at);
+          for (int k = 0; k < 3; ++k) pos[k] += (anchor[k] - pos[k]) - arm[k];
+        }
       } else {
         mju_error_i("body_kinematics: a free joint that is not its body's only joint (%d)", j);
       }
-      mju_copy3(d->xanchor + 3 * j, anchor);
-      mju_copy3(d->xaxis + 3 * j, axis);
     }
   }
-  mju_normalize4(quat);
-  mju_copy4(d->xquat + 4 * b, quat);
-  mju_copy3(d->xpos + 3 * b, pos);
-  mju_quat2Mat(d->xmat + 9 * b, quat);
+  normalize_quat(quat);
+  for (int k = 0; k < 4; ++k) d->xquat[4 * b + k] = quat[k];
+  for (int k = 0; k < 3; ++k) d->xpos[3 * b + k] = pos[k];
+  quat_to_mat(d->xmat + 9 * b, quat);
 }
 
 }  // namespace
@@ -72,18 +183,18 @@ void body_kinematics(const mjModel* m, mjData* d) {
   mju_zero3(d->xpos);
   mju_unit4(d->xquat);
   mju_zero3(d->xipos);
-  set_identity(d->xmat);
-  set_identity(d->ximat);
+  quat_to_mat(d->xmat, d->xquat);
+  quat_to_mat(d->ximat, d->xquat);
   mj_normalizeQuat(m, d->qpos);
-  for (int i = 0; i < m->nmocap; ++i) mju_normalize4(d->mocap_quat + 4 * i);
+  for (int i = 0; i < m->nmocap; ++i) normalize_quat(d->mocap_quat + 4 * i);
   // bodies come after their parents
   for (int b = 1; b < m->nbody; ++b) place_body(m, d, b);
   for (int b = 1; b < m->nbody; ++b)
-    mj_local2Global(d, d->xipos + 3 * b, d->ximat + 9 * b, m->body_ipos + 3 * b, m->body_iquat + 4 * b, b,
-                    m->body_sameframe[b]);
+    place_in_body(d, b, m->body_sameframe[b], m->body_ipos + 3 * b, m->body_iquat + 4 * b, d->xipos + 3 * b,
+                  d->ximat + 9 * b);
   for (int s = 0; s < m->nsite; ++s)
-    mj_local2Global(d, d->site_xpos + 3 * s, d->site_xmat + 9 * s, m->site_pos + 3 * s, m->site_quat + 4 * s,
-                    m->site_bodyid[s], m->site_sameframe[s]);
+    place_in_body(d, m->site_bodyid[s], m->site_sameframe[s], m->site_pos + 3 * s, m->site_quat + 4 * s,
+                  d->site_xpos + 3 * s, d->site_xmat + 9 * s);
 }
 
 }  // namespace d2k

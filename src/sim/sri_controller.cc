@@ -94,11 +94,18 @@ void cholesky_solve(const double* l, double* b) {
   }
 }
 
+// a . b over len entries; Len > 0 is len known when compiling (the loop unrolls)
+template <int Len = 0>
 double dot(const double* a, const double* b, Eigen::Index len) {
+  const Eigen::Index l = Len > 0 ? Len : len;
   double x = 0;
-  for (Eigen::Index i = 0; i < len; ++i) x += a[i] * b[i];
+  for (Eigen::Index i = 0; i < l; ++i) x += a[i] * b[i];
   return x;
 }
+
+// the dimension known when compiling of sizes a and b (0 = not known), min or max of them
+constexpr int known_min(int a, int b) { return a > 0 && b > 0 ? std::min(a, b) : 0; }
+constexpr int known_max(int a, int b) { return a > 0 && b > 0 ? std::max(a, b) : 0; }
 
 }  // namespace
 
@@ -121,11 +128,23 @@ SriController::SriController(const SriParams& params, SriJoints joints, const Sr
   setup_status_ = check_params(params_);
   if (setup_status_ == SriStatus::Ok) setup_status_ = check_joints(joints_);
   if (setup_status_ == SriStatus::Ok) setup_status_ = check_costs(costs_);
+  set_mode(mode_);
 }
 
 void SriController::set_mode(SriMode m) {
   mode_ = m;
   w_ref_ = 0;
+  // the column scales 1/sqrt(cost) of this mode, once instead of every step
+  const double chain_cost = m == SriMode::Normal ? costs_.sim_chain : costs_.chain;
+  const double base_cost = m == SriMode::Normal ? costs_.base : 1.0;
+  const double base_scale = 1.0 / std::sqrt(base_cost), chain_scale = 1.0 / std::sqrt(chain_cost);
+  const std::size_t n = joints_.is_base.size();
+  mode_scale_.resize(static_cast<Eigen::Index>(n));
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool base = joints_.is_base[j];
+    mode_scale_(static_cast<Eigen::Index>(j)) =
+        m == SriMode::FindBasePose && !base ? 0.0 : base ? base_scale : chain_scale;
+  }
 }
 
 const SriResult& SriController::fail(SriStatus s, Eigen::Index n) {
@@ -148,41 +167,52 @@ const SriResult& SriController::still(Eigen::Index n) {
 const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                       const Eigen::Ref<const Eigen::VectorXd>& xdot,
                                       const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const Eigen::Index n = J.cols();
-  const Eigen::Index m = J.rows();
+  // one end effector (6 rows) on a 6-DOF arm, and on any other number of DOFs, get loops of
+  // a size known when compiling
+  if (J.rows() == 6 && J.cols() == 6) return solve_sized<6, 6>(J, xdot, q);
+  if (J.rows() == 6) return solve_sized<6, 0>(J, xdot, q);
+  return solve_sized<0, 0>(J, xdot, q);
+}
+
+template <int M, int N>
+const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                            const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                                            const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Eigen::Index n = N > 0 ? N : J.cols();
+  const Eigen::Index m = M > 0 ? M : J.rows();
   if (setup_status_ != SriStatus::Ok) return fail(setup_status_, n);
   if (n != joints_.lower.size() || q.size() != n || xdot.size() != m) {
     return fail(SriStatus::BadDimensions, n);
   }
   // column weights: inactive DOFs (mode, or no effect on any end effector with a path) get 0.
-  // One pass over J finds its non-finite entries and its zero columns, and fills Js = J S.
-  const double chain_cost = mode_ == SriMode::Normal ? costs_.sim_chain : costs_.chain;
-  const double base_cost = mode_ == SriMode::Normal ? costs_.base : 1.0;
-  const double base_scale = 1.0 / std::sqrt(base_cost), chain_scale = 1.0 / std::sqrt(chain_cost);
+  // One pass over J finds its zero columns and fills Js = J S. The sum of all |entries| of J,
+  // xdot and q is finite exactly when every entry is, unless it overflows: only then are the
+  // entries looked at one by one.
   scale_.resize(n);
   js_.resize(m, n);
-  // (x * 0 is 0 for a finite x, NaN for an infinity or NaN, so a sum of them is 0 exactly
-  // when all are finite; the sum of |x| is 0 exactly when all are 0)
+  const double* jd = J.data();
+  const Eigen::Index stride = J.outerStride();
+  double* js = js_.data();
   Eigen::Index active = 0;
-  double non_finite = 0;
+  double total = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const bool base = joints_.is_base[static_cast<std::size_t>(j)];
-    const double s = mode_ == SriMode::FindBasePose && !base ? 0.0 : base ? base_scale : chain_scale;
-    const double* col = J.data() + j * J.outerStride();
-    double* out = js_.data() + j * m;
+    const double s = mode_scale_(j);
+    const double* col = jd + j * stride;
     double magnitude = 0;
     for (Eigen::Index i = 0; i < m; ++i) {
-      non_finite += col[i] * 0.0;
       magnitude += std::abs(col[i]);
-      out[i] = col[i] * s;  // a zero column stays zero
+      js[i + j * m] = col[i] * s;  // a zero column stays zero
     }
+    total += magnitude;
     const bool off = s == 0 || magnitude == 0;
     scale_(j) = off ? 0.0 : s;
     active += !off;
   }
-  for (Eigen::Index i = 0; i < m; ++i) non_finite += xdot(i) * 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) non_finite += q(j) * 0.0;
-  if (non_finite != 0) return fail(SriStatus::NonFiniteInput, n);
+  for (Eigen::Index i = 0; i < m; ++i) total += std::abs(xdot(i));
+  for (Eigen::Index j = 0; j < n; ++j) total += std::abs(q(j));
+  if (!std::isfinite(total) && !(J.allFinite() && xdot.allFinite() && q.allFinite())) {
+    return fail(SriStatus::NonFiniteInput, n);
+  }
   if (active == 0 || m == 0) return still(n);
 
   // null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space of Js)
@@ -203,9 +233,9 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
 
   double w = 0, lam = 0;
   Eigen::Index r = 0;
-  if (!solve_well_conditioned(xdot, avoid, w, r)) {
+  if (!solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
     // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
-    decompose();
+    decompose<M, N>();
     const auto& sigma = sigma_;
     const double s1 = sigma(0);
     if (!(s1 > 0)) return still(n);
@@ -240,8 +270,8 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
       const double* gc = g_.data() + c * len;
       const double* wc = w_.data() + c * k;
       const double inv = 1 / (sigma(i) * sigma(i) + lam);
-      if (wide) y_ += (dot(wc, xdot.data(), m) * inv) * g_.col(c);
-      else y_ += (dot(gc, xdot.data(), m) * inv) * w_.col(c);
+      if (wide) y_ += (dot<M>(wc, xdot.data(), m) * inv) * g_.col(c);
+      else y_ += (dot<M>(gc, xdot.data(), m) * inv) * w_.col(c);
     }
 
     // P = I - V_r V_r^T
@@ -249,8 +279,8 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
       tmp_k_.resize(r);
       for (Eigen::Index i = 0; i < r; ++i) {
         const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-        tmp_k_(i) = wide ? dot(g_.data() + c * len, grad_.data(), n) / (sigma(i) * sigma(i))
-                         : dot(w_.data() + c * k, grad_.data(), n);
+        tmp_k_(i) = wide ? dot<N>(g_.data() + c * len, grad_.data(), n) / (sigma(i) * sigma(i))
+                         : dot<N>(w_.data() + c * k, grad_.data(), n);
       }
       for (Eigen::Index i = 0; i < r; ++i) {
         const Eigen::Index c = order_[static_cast<std::size_t>(i)];
@@ -263,31 +293,36 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
 
   // back to joint coordinates, then one common factor so no joint exceeds its speed limit
   result_.qdot.resize(n);
+  double* qdot = result_.qdot.data();
+  const double* qdot_max = joints_.qdot_max.data();
   double vs = 1;
   for (Eigen::Index j = 0; j < n; ++j) {
     const double v = scale_(j) * y_(j);
-    result_.qdot(j) = v;
+    qdot[j] = v;
     const double a = std::abs(v);
-    if (a > joints_.qdot_max(j)) vs = std::min(vs, joints_.qdot_max(j) / a);
+    if (a > qdot_max[j]) vs = std::min(vs, qdot_max[j] / a);
   }
-  bool finite_result = true;
+  double non_finite = 0;  // x * 0 is 0 for a finite x, NaN otherwise
   for (Eigen::Index j = 0; j < n; ++j) {
-    result_.qdot(j) *= vs;
-    finite_result = finite_result && std::isfinite(result_.qdot(j));
+    qdot[j] *= vs;
+    non_finite += qdot[j] * 0.0;
   }
-  if (!finite_result) return fail(SriStatus::NonFiniteResult, n);
+  if (non_finite != 0) return fail(SriStatus::NonFiniteResult, n);
 
   // rate = |J qdot|
-  tmp_m_.setZero(m);
+  double jq_known[M > 0 ? M : 1];
+  if (M == 0) tmp_m_.resize(m);
+  double* jq = M > 0 ? jq_known : tmp_m_.data();
+  for (Eigen::Index i = 0; i < m; ++i) jq[i] = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double* col = J.data() + j * J.outerStride();
-    const double v = result_.qdot(j);
-    for (Eigen::Index i = 0; i < m; ++i) tmp_m_(i) += col[i] * v;
+    const double* col = jd + j * stride;
+    const double v = qdot[j];
+    for (Eigen::Index i = 0; i < m; ++i) jq[i] += col[i] * v;
   }
   result_.manipulability = w;
   result_.lambda = lam;
   result_.velocity_scale = vs;
-  result_.rate = std::sqrt(dot(tmp_m_.data(), tmp_m_.data(), m));
+  result_.rate = std::sqrt(dot<M>(jq, jq, m));
   result_.rank = static_cast<int>(r);
   result_.status = SriStatus::Ok;
   return result_;
@@ -305,30 +340,37 @@ double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index r
   return w_ref_;
 }
 
-bool SriController::solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w,
-                                           Eigen::Index& r) {
-  switch (std::min(js_.rows(), js_.cols())) {
-    case 1: return solve_gram<1>(xdot.data(), avoid, w, r);
-    case 2: return solve_gram<2>(xdot.data(), avoid, w, r);
-    case 3: return solve_gram<3>(xdot.data(), avoid, w, r);
-    case 4: return solve_gram<4>(xdot.data(), avoid, w, r);
-    case 5: return solve_gram<5>(xdot.data(), avoid, w, r);
-    case 6: return solve_gram<6>(xdot.data(), avoid, w, r);
-    default: return false;
+template <int M, int N>
+bool SriController::solve_well_conditioned(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
+  constexpr int kKnown = known_min(M, N);
+  if constexpr (kKnown > 0 && kKnown <= kFastMaxRows) {
+    return solve_gram<kKnown, known_max(M, N)>(xdot, avoid, w, r);
+  } else {
+    switch (std::min(js_.rows(), js_.cols())) {
+      case 1: return solve_gram<1, 0>(xdot, avoid, w, r);
+      case 2: return solve_gram<2, 0>(xdot, avoid, w, r);
+      case 3: return solve_gram<3, 0>(xdot, avoid, w, r);
+      case 4: return solve_gram<4, 0>(xdot, avoid, w, r);
+      case 5: return solve_gram<5, 0>(xdot, avoid, w, r);
+      case 6: return solve_gram<6, 0>(xdot, avoid, w, r);
+      default: return false;
+    }
   }
 }
 
-template <int K>
+template <int K, int Len>
 bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
   static_assert(K >= 1 && K <= kFastMaxRows, "the Gram path is for one end effector");
   const Eigen::Index m = js_.rows(), n = js_.cols();
+  const Eigen::Index len = Len > 0 ? Len : std::max(m, n);
+  assert(std::min(m, n) == K && std::max(m, n) == len);
   const double* js = js_.data();
   // the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
   // G = Js^T Js (n x n); either has the squared singular values of Js. Lower triangle only.
   const bool wide = m <= n;
   double gram[K * K] = {};
   if (wide) {
-    for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index j = 0; j < len; ++j) {
       const double* c = js + j * K;
 #pragma GCC unroll 6
       for (int b = 0; b < K; ++b) {
@@ -338,7 +380,7 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     }
   } else {
     for (int b = 0; b < K; ++b) {
-      for (int a = b; a < K; ++a) gram[a + b * K] = dot(js + a * m, js + b * m, m);
+      for (int a = b; a < K; ++a) gram[a + b * K] = dot<Len>(js + a * len, js + b * len, len);
     }
   }
   // sigma_k^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
@@ -370,30 +412,49 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
     for (int a = 0; a < K; ++a) z[a] = xdot[a];
     cholesky_solve<K>(l, z);
-    for (Eigen::Index j = 0; j < n; ++j) y_(j) = dot(js + j * K, z, K);
+    for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, z, K);
     if (avoid) {
       for (int a = 0; a < K; ++a) z[a] = 0;
-      for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index j = 0; j < len; ++j) {
         for (int a = 0; a < K; ++a) z[a] += js[a + j * K] * grad_(j);
       }
       cholesky_solve<K>(l, z);
       const double step = params_.gradient_step_size;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        grad_(j) -= dot(js + j * K, z, K);
+      for (Eigen::Index j = 0; j < len; ++j) {
+        grad_(j) -= dot<K>(js + j * K, z, K);
         y_(j) -= step * grad_(j);
       }
     }
   } else {
     // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so
     // there is no null space for joint-limit avoidance
-    for (int a = 0; a < K; ++a) z[a] = dot(js + a * m, xdot, m);
+    for (int a = 0; a < K; ++a) z[a] = dot<Len>(js + a * len, xdot, len);
     cholesky_solve<K>(l, z);
     for (int a = 0; a < K; ++a) y_(a) = z[a];
   }
   return true;
 }
 
+template <int M, int N>
 void SriController::decompose() {
+  constexpr int kKnown = known_min(M, N);
+  if constexpr (kKnown > 0) {
+    decompose_sized<kKnown, known_max(M, N)>();
+  } else {
+    switch (std::min(js_.rows(), js_.cols())) {
+      case 1: return decompose_sized<1, 0>();
+      case 2: return decompose_sized<2, 0>();
+      case 3: return decompose_sized<3, 0>();
+      case 4: return decompose_sized<4, 0>();
+      case 5: return decompose_sized<5, 0>();
+      case 6: return decompose_sized<6, 0>();
+      default: return decompose_sized<0, 0>();
+    }
+  }
+}
+
+template <int K, int Len>
+void SriController::decompose_sized() {
   const Eigen::Index m = js_.rows(), n = js_.cols();
   // Hestenes: rotate pairs of columns of G = A^T W until all are orthogonal; then
   // A = W diag(|g_i|) (g_i / |g_i|)^T. A is Js, or Js^T when there are fewer DOFs than rows, so
@@ -403,37 +464,40 @@ void SriController::decompose() {
   // identity it takes about six). Columns are contiguous and their squared norms are kept up to
   // date while rotating, so a pair that is already orthogonal costs one dot product.
   const bool wide = m <= n;
-  const Eigen::Index k = wide ? m : n, len = wide ? n : m;
+  const Eigen::Index k = K > 0 ? K : std::min(m, n), len = Len > 0 ? Len : std::max(m, n);
+  assert(std::min(m, n) == k && std::max(m, n) == len);
   if (w_.rows() != k) w_.setIdentity(k, k);
   g_.resize(len, k);
   norm2_.resize(k);
   const double* js = js_.data();
+  double* const g = g_.data();
+  double* const wm = w_.data();
+  double* const norm2 = norm2_.data();
   for (Eigen::Index i = 0; i < k; ++i) {
-    double* gi = g_.col(i).data();
-    const double* wi = w_.col(i).data();
+    double* gi = g + i * len;
+    const double* wi = wm + i * k;
     if (wide) {
-      // g_i = Js^T w_i: one dot product per DOF
-      for (Eigen::Index j = 0; j < n; ++j) gi[j] = dot(js + j * m, wi, m);
+      // g_i = Js^T w_i: one dot product per DOF (Js is k x len)
+      for (Eigen::Index j = 0; j < len; ++j) gi[j] = dot<K>(js + j * k, wi, k);
     } else {
-      // g_i = Js w_i
-      for (Eigen::Index a = 0; a < m; ++a) gi[a] = 0;
-      for (Eigen::Index b = 0; b < n; ++b) {
+      // g_i = Js w_i (Js is len x k)
+      for (Eigen::Index a = 0; a < len; ++a) gi[a] = 0;
+      for (Eigen::Index b = 0; b < k; ++b) {
         const double x = wi[b];
-        const double* col = js + b * m;
-        for (Eigen::Index a = 0; a < m; ++a) gi[a] += col[a] * x;
+        const double* col = js + b * len;
+        for (Eigen::Index a = 0; a < len; ++a) gi[a] += col[a] * x;
       }
     }
-    norm2_(i) = dot(gi, gi, len);
+    norm2[i] = dot<Len>(gi, gi, len);
   }
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     bool rotated = false;
     for (Eigen::Index i = 0; i + 1 < k; ++i) {
-      double* gi = g_.col(i).data();
+      double* gi = g + i * len;
       for (Eigen::Index j = i + 1; j < k; ++j) {
-        double* gj = g_.col(j).data();
-        double c = 0;
-        for (Eigen::Index r = 0; r < len; ++r) c += gi[r] * gj[r];
-        const double a = norm2_(i), b = norm2_(j);
+        double* gj = g + j * len;
+        const double c = dot<Len>(gi, gj, len);
+        const double a = norm2[i], b = norm2[j];
         // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
         if (!(c * c > kOrthoTol * kOrthoTol * a * b)) continue;
         rotated = true;
@@ -456,15 +520,16 @@ void SriController::decompose() {
         double na = 0, nb = 0;
         for (Eigen::Index r = 0; r < len; ++r) {
           const double p = gi[r], q = gj[r];
-          gi[r] = cs * p - sn * q;
-          gj[r] = sn * p + cs * q;
-          na += gi[r] * gi[r];
-          nb += gj[r] * gj[r];
+          const double x = cs * p - sn * q, y = sn * p + cs * q;
+          gi[r] = x;
+          gj[r] = y;
+          na += x * x;
+          nb += y * y;
         }
-        norm2_(i) = na;
-        norm2_(j) = nb;
-        double* wi = w_.col(i).data();
-        double* wj = w_.col(j).data();
+        norm2[i] = na;
+        norm2[j] = nb;
+        double* wi = wm + i * k;
+        double* wj = wm + j * k;
         for (Eigen::Index r = 0; r < k; ++r) {
           const double p = wi[r], q = wj[r];
           wi[r] = cs * p - sn * q;
@@ -474,13 +539,18 @@ void SriController::decompose() {
     }
     if (!rotated) break;
   }
+  // columns by decreasing norm, ties in index order (insertion: k is small)
   order_.resize(static_cast<std::size_t>(k));
-  for (Eigen::Index i = 0; i < k; ++i) order_[static_cast<std::size_t>(i)] = i;
-  std::sort(order_.begin(), order_.end(), [&](Eigen::Index x, Eigen::Index y) {
-    return norm2_(x) > norm2_(y) || (norm2_(x) == norm2_(y) && x < y);
-  });
+  for (Eigen::Index i = 0; i < k; ++i) {
+    std::size_t p = static_cast<std::size_t>(i);
+    while (p > 0 && norm2[order_[p - 1]] < norm2[i]) {
+      order_[p] = order_[p - 1];
+      --p;
+    }
+    order_[p] = i;
+  }
   sigma_.resize(k);
-  for (Eigen::Index i = 0; i < k; ++i) sigma_(i) = std::sqrt(norm2_(order_[static_cast<std::size_t>(i)]));
+  for (Eigen::Index i = 0; i < k; ++i) sigma_(i) = std::sqrt(norm2[order_[static_cast<std::size_t>(i)]]);
 }
 
 void joint_limit_gradient(const Eigen::Ref<const Eigen::VectorXd>& q, const SriJoints& joints,

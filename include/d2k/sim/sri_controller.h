@@ -93,18 +93,30 @@ class SriController {
   const SriResult& fail(SriStatus s, Eigen::Index n);
   // zero joint velocities and an Ok status: what a step with nothing to move returns
   const SriResult& still(Eigen::Index n);
+  // solve() for J of M x N; M, N > 0 are sizes known when compiling (0: only at run time), so
+  // the loops over them unroll
+  template <int M, int N>
+  const SriResult& solve_sized(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                               const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                               const Eigen::Ref<const Eigen::VectorXd>& q);
   // js_ = U diag(sigma_) V^T (thin, decreasing) by one-sided Jacobi rotations of the columns
   // of js_^T w_ (js_ w_ with fewer DOFs than rows), w_ warm-started from the previous call
-  // (docs/controllers.md). U and V are left in w_ and g_, in the order order_
+  // (docs/controllers.md). U and V are left in w_ and g_, in the order order_. Picks the
+  // decompose_sized for js_ (M x N as for solve_sized)
+  template <int M, int N>
   void decompose();
+  // the same for k = min(m, n) and len = max(m, n) equal to K and Len when these are > 0
+  template <int K, int Len>
+  void decompose_sized();
   // the pseudo-inverse solution through the Cholesky factor of Js Js^T (or of Js^T Js with
   // fewer DOFs than rows), where that is exact and needs no damping: Js certainly well
   // conditioned (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
   // the SVD has to decide, with no state changed
-  bool solve_well_conditioned(const Eigen::Ref<const Eigen::VectorXd>& xdot, bool avoid, double& w, Eigen::Index& r);
-  // the same for a Gram matrix of K x K, K = min(m, n) known when compiling: the loops over it
-  // unroll
-  template <int K>
+  template <int M, int N>
+  bool solve_well_conditioned(const double* xdot, bool avoid, double& w, Eigen::Index& r);
+  // the same for a Gram matrix of K x K, K = min(m, n) known when compiling (and
+  // Len = max(m, n) when > 0): the loops over it unroll
+  template <int K, int Len>
   bool solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r);
   // w_ref after taking in w (forgotten first when the rows or the rank changed), without and
   // with keeping it
@@ -124,6 +136,8 @@ class SriController {
   // effector); larger ones go to the SVD
   static constexpr int kFastMaxRows = 6;
 
+  Eigen::VectorXd mode_scale_;  // n: column scale 1/sqrt(cost) in mode_, 0 for DOFs the mode leaves out
+
   // scratch reused across calls
   Eigen::VectorXd scale_;     // n: column scale 1/sqrt(cost), 0 for inactive DOFs
   Eigen::MatrixXd js_;        // m x n: J diag(scale)
@@ -133,7 +147,7 @@ class SriController {
   Eigen::VectorXd norm2_;     // k: squared norms of the columns of g_
   std::vector<Eigen::Index> order_;  // columns of g_ and w_ by decreasing norm
   Eigen::VectorXd tmp_k_;     // min(m, n)
-  Eigen::VectorXd tmp_m_;     // m
+  Eigen::VectorXd tmp_m_;     // m: J qdot when m is not known when compiling
   Eigen::VectorXd y_;         // n: solution in weighted coordinates
   Eigen::VectorXd grad_;      // n: scale * grad H
   SriResult result_;

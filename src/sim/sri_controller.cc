@@ -52,21 +52,22 @@ SriStatus check_costs(const SriCosts& c) {
                                                               : SriStatus::InvalidCosts;
 }
 
-// K x K matrices of the Gram path: column-major, leading dimension K, lower triangle used
-// L L^T = A in place of A's lower triangle; false unless every pivot is > 0 (a NaN fails too)
+// K x K matrices of the Gram path: column-major, leading dimension K, lower triangle used.
+// Two matrices are factored side by side, entry (i, j) of both in one SSE2 pair: L L^T = A in
+// place of each lower triangle; false unless every pivot of both is > 0 (a NaN fails too)
 template <int K>
-bool cholesky_in_place(double* a) {
+bool cholesky_pair_in_place(Eigen::Array2d* a) {
 #pragma GCC unroll 6
   for (int j = 0; j < K; ++j) {
-    double d = a[j + j * K];
+    Eigen::Array2d d = a[j + j * K];
 #pragma GCC unroll 6
     for (int p = 0; p < j; ++p) d -= a[j + p * K] * a[j + p * K];
-    if (!(d > 0)) return false;
-    const double ljj = std::sqrt(d);
+    if (!(d > 0.0).all()) return false;
+    const Eigen::Array2d ljj = d.sqrt();
     a[j + j * K] = ljj;
 #pragma GCC unroll 6
     for (int i = j + 1; i < K; ++i) {
-      double x = a[i + j * K];
+      Eigen::Array2d x = a[i + j * K];
 #pragma GCC unroll 6
       for (int p = 0; p < j; ++p) x -= a[i + p * K] * a[j + p * K];
       a[i + j * K] = x / ljj;
@@ -75,32 +76,89 @@ bool cholesky_in_place(double* a) {
   return true;
 }
 
-// b = (L L^T)^-1 b
+// b = (L L^T)^-1 b for two right-hand sides side by side (one SSE2 pair per row)
 template <int K>
-void cholesky_solve(const double* l, double* b) {
+void cholesky_solve_pair(const double* l, Eigen::Array2d* b) {
 #pragma GCC unroll 6
   for (int i = 0; i < K; ++i) {
-    double x = b[i];
+    Eigen::Array2d x = b[i];
 #pragma GCC unroll 6
     for (int p = 0; p < i; ++p) x -= l[i + p * K] * b[p];
     b[i] = x / l[i + i * K];
   }
 #pragma GCC unroll 6
   for (int i = K - 1; i >= 0; --i) {
-    double x = b[i];
+    Eigen::Array2d x = b[i];
 #pragma GCC unroll 6
     for (int p = i + 1; p < K; ++p) x -= l[p + i * K] * b[p];
     b[i] = x / l[i + i * K];
   }
 }
 
-// a . b over len entries; Len > 0 is len known when compiling (the loop unrolls)
+// the lower triangle of G = A A^T for A of K x cols (column-major), into gram (K x K, leading
+// dimension K). Entries (2p, b) and (2p + 1, b) are summed in one SSE2 pair, so a column of A
+// costs about half the operations; each entry is still summed over the columns in order.
+template <int K>
+void gram_lower(const double* a, Eigen::Index cols, double* gram) {
+  constexpr int P = (K + 1) / 2;
+  Eigen::Array2d acc[K][P];
+#pragma GCC unroll 6
+  for (int b = 0; b < K; ++b) {
+#pragma GCC unroll 3
+    for (int p = 0; p < P; ++p) acc[b][p].setZero();
+  }
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    const double* c = a + j * K;
+    Eigen::Array2d pair[P];
+#pragma GCC unroll 3
+    for (int p = 0; p < P; ++p) {
+      pair[p] = 2 * p + 1 < K ? Eigen::Array2d(Eigen::Map<const Eigen::Array2d>(c + 2 * p))
+                              : Eigen::Array2d(c[2 * p], 0.0);
+    }
+#pragma GCC unroll 6
+    for (int b = 0; b < K; ++b) {
+#pragma GCC unroll 3
+      for (int p = b / 2; p < P; ++p) acc[b][p] += pair[p] * c[b];
+    }
+  }
+#pragma GCC unroll 6
+  for (int b = 0; b < K; ++b) {
+#pragma GCC unroll 6
+    for (int r = b; r < K; ++r) gram[r + b * K] = acc[b][r / 2](r % 2);
+  }
+}
+
+// a column of Len entries, Len known when compiling: Eigen works on it in SSE2 pairs
+template <int Len>
+using Fixed = Eigen::Matrix<double, Len, 1>;
+
+// a . b over len entries; Len > 0 is len known when compiling
 template <int Len = 0>
 double dot(const double* a, const double* b, Eigen::Index len) {
-  const Eigen::Index l = Len > 0 ? Len : len;
-  double x = 0;
-  for (Eigen::Index i = 0; i < l; ++i) x += a[i] * b[i];
-  return x;
+  if constexpr (Len > 0) {
+    return Eigen::Map<const Fixed<Len>>(a).dot(Eigen::Map<const Fixed<Len>>(b));
+  } else {
+    double x = 0;
+    for (Eigen::Index i = 0; i < len; ++i) x += a[i] * b[i];
+    return x;
+  }
+}
+
+// (x, y) = (c x - s y, s x + c y) over len entries (Len as for dot)
+template <int Len>
+void rotate(double* x, double* y, Eigen::Index len, double c, double s) {
+  if constexpr (Len > 0) {
+    Eigen::Map<Fixed<Len>> mx(x), my(y);
+    const Fixed<Len> old_x = mx;
+    mx = c * old_x - s * my;
+    my = s * old_x + c * my;
+  } else {
+    for (Eigen::Index r = 0; r < len; ++r) {
+      const double p = x[r], q = y[r];
+      x[r] = c * p - s * q;
+      y[r] = s * p + c * q;
+    }
+  }
 }
 
 // the dimension known when compiling of sizes a and b (0 = not known), min or max of them
@@ -368,36 +426,33 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
   // the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
   // G = Js^T Js (n x n); either has the squared singular values of Js. Lower triangle only.
   const bool wide = m <= n;
-  double gram[K * K] = {};
+  double gram[K * K];
   if (wide) {
-    for (Eigen::Index j = 0; j < len; ++j) {
-      const double* c = js + j * K;
-#pragma GCC unroll 6
-      for (int b = 0; b < K; ++b) {
-#pragma GCC unroll 6
-        for (int a = b; a < K; ++a) gram[a + b * K] += c[a] * c[b];
-      }
-    }
+    gram_lower<K>(js, len, gram);
   } else {
     for (int b = 0; b < K; ++b) {
       for (int a = b; a < K; ++a) gram[a + b * K] = dot<Len>(js + a * len, js + b * len, len);
     }
   }
   // sigma_k^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
-  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is k
+  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is k. Both
+  // factors at once: the shifted G in the first of each pair, G in the second
   double norm_inf = 0;
   for (int a = 0; a < K; ++a) {
     double row = 0;
     for (int b = 0; b < K; ++b) row += std::abs(b <= a ? gram[a + b * K] : gram[b + a * K]);
     norm_inf = std::max(norm_inf, row);
   }
-  const double c = std::max(params_.lambda0, kFastMinConditioning);
-  double shifted[K * K];
-  for (int i = 0; i < K * K; ++i) shifted[i] = gram[i];
-  for (int a = 0; a < K; ++a) shifted[a + a * K] -= c * norm_inf;
-  if (!cholesky_in_place<K>(shifted)) return false;
+  const double shift = std::max(params_.lambda0, kFastMinConditioning) * norm_inf;
+  Eigen::Array2d pairs[K * K];
+  for (int b = 0; b < K; ++b) {
+    for (int a = b; a < K; ++a) pairs[a + b * K] = Eigen::Array2d(gram[a + b * K] - (a == b ? shift : 0.0), gram[a + b * K]);
+  }
+  if (!cholesky_pair_in_place<K>(pairs)) return false;
   double* const l = gram;
-  if (!cholesky_in_place<K>(l)) return false;
+  for (int b = 0; b < K; ++b) {
+    for (int a = b; a < K; ++a) l[a + b * K] = pairs[a + b * K](1);
+  }
   // w = sqrt(det G) = prod of L's diagonal
   double wk = 1;
   for (int i = 0; i < K; ++i) wk *= l[i + i * K];
@@ -407,30 +462,37 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
   w = wk;
   r = K;
   y_.resize(n);
-  double z[K];
+  // right-hand sides in pairs: xdot (or Js^T xdot) first, Js S grad H second
+  Eigen::Array2d z[K];
   if (wide) {
     // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
-    for (int a = 0; a < K; ++a) z[a] = xdot[a];
-    cholesky_solve<K>(l, z);
-    for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, z, K);
+    for (int a = 0; a < K; ++a) z[a] = Eigen::Array2d(xdot[a], 0.0);
     if (avoid) {
-      for (int a = 0; a < K; ++a) z[a] = 0;
       for (Eigen::Index j = 0; j < len; ++j) {
-        for (int a = 0; a < K; ++a) z[a] += js[a + j * K] * grad_(j);
+        const double g = grad_(j);
+        for (int a = 0; a < K; ++a) z[a](1) += js[a + j * K] * g;
       }
-      cholesky_solve<K>(l, z);
+    }
+    cholesky_solve_pair<K>(l, z);
+    double task[K], null[K];
+    for (int a = 0; a < K; ++a) {
+      task[a] = z[a](0);
+      null[a] = z[a](1);
+    }
+    for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, task, K);
+    if (avoid) {
       const double step = params_.gradient_step_size;
       for (Eigen::Index j = 0; j < len; ++j) {
-        grad_(j) -= dot<K>(js + j * K, z, K);
+        grad_(j) -= dot<K>(js + j * K, null, K);
         y_(j) -= step * grad_(j);
       }
     }
   } else {
     // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so
     // there is no null space for joint-limit avoidance
-    for (int a = 0; a < K; ++a) z[a] = dot<Len>(js + a * len, xdot, len);
-    cholesky_solve<K>(l, z);
-    for (int a = 0; a < K; ++a) y_(a) = z[a];
+    for (int a = 0; a < K; ++a) z[a] = Eigen::Array2d(dot<Len>(js + a * len, xdot, len), 0.0);
+    cholesky_solve_pair<K>(l, z);
+    for (int a = 0; a < K; ++a) y_(a) = z[a](0);
   }
   return true;
 }
@@ -517,24 +579,10 @@ void SriController::decompose_sized() {
           cs = 1 / std::sqrt(1 + t * t);
         }
         const double sn = cs * t;
-        double na = 0, nb = 0;
-        for (Eigen::Index r = 0; r < len; ++r) {
-          const double p = gi[r], q = gj[r];
-          const double x = cs * p - sn * q, y = sn * p + cs * q;
-          gi[r] = x;
-          gj[r] = y;
-          na += x * x;
-          nb += y * y;
-        }
-        norm2[i] = na;
-        norm2[j] = nb;
-        double* wi = wm + i * k;
-        double* wj = wm + j * k;
-        for (Eigen::Index r = 0; r < k; ++r) {
-          const double p = wi[r], q = wj[r];
-          wi[r] = cs * p - sn * q;
-          wj[r] = sn * p + cs * q;
-        }
+        rotate<Len>(gi, gj, len, cs, sn);
+        norm2[i] = dot<Len>(gi, gi, len);
+        norm2[j] = dot<Len>(gj, gj, len);
+        rotate<K>(wm + i * k, wm + j * k, k, cs, sn);
       }
     }
     if (!rotated) break;

@@ -257,14 +257,20 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
     const double s = mode_scale_(j);
     const double* col = jd + j * stride;
     double magnitude = 0;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      magnitude += std::abs(col[i]);
-      js[i + j * m] = col[i] * s;  // a zero column stays zero
+    if constexpr (M > 0) {
+      const Eigen::Map<const Fixed<M>> c(col);
+      magnitude = c.cwiseAbs().sum();
+      Eigen::Map<Fixed<M>>(js + j * m) = c * s;
+    } else {
+      for (Eigen::Index i = 0; i < m; ++i) {
+        magnitude += std::abs(col[i]);
+        js[i + j * m] = col[i] * s;  // a zero column stays zero
+      }
     }
     total += magnitude;
-    const bool off = s == 0 || magnitude == 0;
-    scale_(j) = off ? 0.0 : s;
-    active += !off;
+    const double kept = magnitude == 0 ? 0.0 : s;
+    scale_(j) = kept;
+    active += kept != 0;
   }
   for (Eigen::Index i = 0; i < m; ++i) total += std::abs(xdot(i));
   for (Eigen::Index j = 0; j < n; ++j) total += std::abs(q(j));
@@ -368,19 +374,25 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
   if (non_finite != 0) return fail(SriStatus::NonFiniteResult, n);
 
   // rate = |J qdot|
-  double jq_known[M > 0 ? M : 1];
-  if (M == 0) tmp_m_.resize(m);
-  double* jq = M > 0 ? jq_known : tmp_m_.data();
-  for (Eigen::Index i = 0; i < m; ++i) jq[i] = 0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double* col = jd + j * stride;
-    const double v = qdot[j];
-    for (Eigen::Index i = 0; i < m; ++i) jq[i] += col[i] * v;
+  double rate2 = 0;
+  if constexpr (M > 0) {
+    Fixed<M> jq = Fixed<M>::Zero();
+    for (Eigen::Index j = 0; j < n; ++j) jq += Eigen::Map<const Fixed<M>>(jd + j * stride) * qdot[j];
+    rate2 = jq.squaredNorm();
+  } else {
+    tmp_m_.setZero(m);
+    double* jq = tmp_m_.data();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double* col = jd + j * stride;
+      const double v = qdot[j];
+      for (Eigen::Index i = 0; i < m; ++i) jq[i] += col[i] * v;
+    }
+    rate2 = dot(jq, jq, m);
   }
   result_.manipulability = w;
   result_.lambda = lam;
   result_.velocity_scale = vs;
-  result_.rate = std::sqrt(dot<M>(jq, jq, m));
+  result_.rate = std::sqrt(rate2);
   result_.rank = static_cast<int>(r);
   result_.status = SriStatus::Ok;
   return result_;
@@ -468,10 +480,9 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
     for (int a = 0; a < K; ++a) z[a] = Eigen::Array2d(xdot[a], 0.0);
     if (avoid) {
-      for (Eigen::Index j = 0; j < len; ++j) {
-        const double g = grad_(j);
-        for (int a = 0; a < K; ++a) z[a](1) += js[a + j * K] * g;
-      }
+      Fixed<K> js_grad = Fixed<K>::Zero();
+      for (Eigen::Index j = 0; j < len; ++j) js_grad += Eigen::Map<const Fixed<K>>(js + j * K) * grad_(j);
+      for (int a = 0; a < K; ++a) z[a](1) = js_grad(a);
     }
     cholesky_solve_pair<K>(l, z);
     double task[K], null[K];
@@ -604,20 +615,21 @@ void SriController::decompose_sized() {
 void joint_limit_gradient(const Eigen::Ref<const Eigen::VectorXd>& q, const SriJoints& joints,
                           Eigen::Ref<Eigen::VectorXd> grad) {
   assert(q.size() == joints.lower.size() && grad.size() == q.size());
+  const double* lower = joints.lower.data();
+  const double* upper = joints.upper.data();
   for (Eigen::Index j = 0; j < q.size(); ++j) {
     if (!joints.limited[static_cast<std::size_t>(j)]) {
       grad(j) = 0;
       continue;
     }
-    const double lo = joints.lower(j);
-    const double hi = joints.upper(j);
+    const double lo = lower[j];
+    const double hi = upper[j];
     const double range = hi - lo;
     const double margin = 1e-3 * range;
     const double qc = std::clamp(q(j), lo + margin, hi - margin);
-    const double a = hi - qc;
-    const double b = qc - lo;
-    // d/dq [range^2 / (4 a b)] with da/dq = -1, db/dq = 1
-    grad(j) = range * range * (2 * qc - hi - lo) / (4 * a * a * b * b);
+    const double ab = (hi - qc) * (qc - lo);
+    // d/dq [range^2 / (4 a b)] with a = hi - q, b = q - lo
+    grad(j) = range * range * (2 * qc - hi - lo) / (4 * ab * ab);
   }
 }
 

@@ -144,6 +144,16 @@ double dot(const double* a, const double* b, Eigen::Index len) {
   }
 }
 
+// y += alpha x over len entries (Len as for dot)
+template <int Len>
+void add_scaled(double alpha, const double* x, double* y, Eigen::Index len) {
+  if constexpr (Len > 0) {
+    Eigen::Map<Fixed<Len>>(y) += alpha * Eigen::Map<const Fixed<Len>>(x);
+  } else {
+    for (Eigen::Index i = 0; i < len; ++i) y[i] += alpha * x[i];
+  }
+}
+
 // (x, y) = (c x - s y, s x + c y) over len entries (Len as for dot)
 template <int Len>
 void rotate(double* x, double* y, Eigen::Index len, double c, double s) {
@@ -328,14 +338,15 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
     // w_i (g_i . xdot) / (sigma_i^2 + lambda)
     const bool wide = m <= n;
     const Eigen::Index len = g_.rows(), k = w_.rows();
+    // (the columns of V, g_i or w_i, have n entries)
     y_.setZero(n);
     for (Eigen::Index i = 0; i < r; ++i) {
       const Eigen::Index c = order_[static_cast<std::size_t>(i)];
       const double* gc = g_.data() + c * len;
       const double* wc = w_.data() + c * k;
       const double inv = 1 / (sigma(i) * sigma(i) + lam);
-      if (wide) y_ += (dot<M>(wc, xdot.data(), m) * inv) * g_.col(c);
-      else y_ += (dot<M>(gc, xdot.data(), m) * inv) * w_.col(c);
+      if (wide) add_scaled<N>(dot<M>(wc, xdot.data(), m) * inv, gc, y_.data(), n);
+      else add_scaled<N>(dot<M>(gc, xdot.data(), m) * inv, wc, y_.data(), n);
     }
 
     // P = I - V_r V_r^T
@@ -348,10 +359,9 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
       }
       for (Eigen::Index i = 0; i < r; ++i) {
         const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-        if (wide) grad_ -= tmp_k_(i) * g_.col(c);
-        else grad_ -= tmp_k_(i) * w_.col(c);
+        add_scaled<N>(-tmp_k_(i), wide ? g_.data() + c * len : w_.data() + c * k, grad_.data(), n);
       }
-      y_ -= params_.gradient_step_size * grad_;
+      add_scaled<N>(-params_.gradient_step_size, grad_.data(), y_.data(), n);
     }
   }
 
@@ -485,18 +495,16 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
       for (int a = 0; a < K; ++a) z[a](1) = js_grad(a);
     }
     cholesky_solve_pair<K>(l, z);
-    double task[K], null[K];
-    for (int a = 0; a < K; ++a) {
-      task[a] = z[a](0);
-      null[a] = z[a](1);
-    }
-    for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, task, K);
     if (avoid) {
+      // y = Js^T z_task - step (grad - Js^T z_null) = Js^T (z_task + step z_null) - step grad
       const double step = params_.gradient_step_size;
-      for (Eigen::Index j = 0; j < len; ++j) {
-        grad_(j) -= dot<K>(js + j * K, null, K);
-        y_(j) -= step * grad_(j);
-      }
+      double both[K];
+      for (int a = 0; a < K; ++a) both[a] = z[a](0) + step * z[a](1);
+      for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, both, K) - step * grad_(j);
+    } else {
+      double task[K];
+      for (int a = 0; a < K; ++a) task[a] = z[a](0);
+      for (Eigen::Index j = 0; j < len; ++j) y_(j) = dot<K>(js + j * K, task, K);
     }
   } else {
     // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so

@@ -569,7 +569,8 @@ ReferenceStep reference_step(const Eigen::MatrixXd& J, const Eigen::VectorXd& xd
 // the SVD alone beyond), each well conditioned, close to a singularity (sigma_k / sigma_1 from
 // 1e-2 down to 1e-7: the certificate fails, the SVD damps) and rank deficient (J = A B through
 // fewer columns than min(m, n)), with joint-limit avoidance on: every solve equals Eigen's SVD
-// put through the documented rules
+// put through the documented rules, on the first solve and on a second one warm-started from it
+// (6 x 6 and 6 x n run the code compiled for those sizes, min(m, n) <= 6 that for k)
 TEST(SriController, EveryShapeMatchesEigensSvdWellConditionedNearSingularAndRankDeficient) {
   SriParams p;  // avoidance on
   int certified = 0, damped = 0, deficient = 0;
@@ -606,6 +607,11 @@ TEST(SriController, EveryShapeMatchesEigensSvdWellConditionedNearSingularAndRank
         EXPECT_NEAR(r.manipulability, ref.w, 1e-9 * ref.w) << where;
         EXPECT_NEAR(r.lambda, ref.lambda, 1e-12 * J.squaredNorm()) << where;
         EXPECT_LT((r.qdot - ref.qdot).norm(), 1e-9 * (1 + ref.qdot.norm())) << where;
+        // again, the SVD now warm-started from the rotations it just found (same w: rho = 1)
+        const SriResult& again = c.solve(J, xdot, q);
+        ASSERT_EQ(again.rank, ref.rank) << where << " again";
+        EXPECT_NEAR(again.lambda, ref.lambda, 1e-12 * J.squaredNorm()) << where << " again";
+        EXPECT_LT((again.qdot - ref.qdot).norm(), 1e-9 * (1 + ref.qdot.norm())) << where << " again";
         certified += kind == 0 && k <= 6;
         damped += r.lambda > 0;
         deficient += r.rank < k;

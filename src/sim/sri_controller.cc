@@ -307,7 +307,12 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
 
   double w = 0, lam = 0;
   Eigen::Index r = 0;
-  if (!solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
+  // next to a step whose conditioning was well below the Gram path's certificate, this one's
+  // is too (the Jacobian moves little per step): the SVD, which it would come to, starts at once
+  const bool try_gram = last_conditioning_ >= 0.25 * std::max(params_.lambda0, kFastMinConditioning);
+  if (try_gram && solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
+    last_conditioning_ = 1;
+  } else {
     // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
     decompose<M, N>();
     const auto& sigma = sigma_;
@@ -331,6 +336,7 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
     const double t = (sigma(r - 1) / s1) * (sigma(r - 1) / s1);
     const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
     lam = std::max(lam_ratio, lam_cond);
+    last_conditioning_ = r < sigma.size() ? 0.0 : t;
 
     // task part in weighted coordinates: y = V_r diag(sigma / (sigma^2 + lambda)) U_r^T xdot.
     // With A = Js (m <= n): U_i = w_i, V_i = g_i / sigma_i; with A = Js^T the other way round,

@@ -131,6 +131,7 @@ class SriController {
   double w_ref_ = 0;          // largest manipulability since reset (units of w)
   Eigen::Index last_rows_ = -1;  // J rows at the previous call; a change forgets w_ref
   Eigen::Index last_rank_ = -1;  // rank at the previous call; a change forgets w_ref
+  double last_conditioning_ = 1;  // sigma_r^2 / sigma_1^2 of the last SVD step (0 below full rank); 1 after a Gram-path step
 
   // the well-conditioned path's Gram matrix has k = min(m, n) <= this many rows (one end
   // effector); larger ones go to the SVD

@@ -294,15 +294,14 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
   if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
     grad_.resize(n);
     joint_limit_gradient(q, joints_, grad_);
+    // |grad H| over the active joints; grad_ becomes S grad H (used only when avoiding)
     double norm2 = 0;
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (scale_(j) == 0) grad_(j) = 0;
-      norm2 += grad_(j) * grad_(j);
+      const double g = scale_(j) == 0 ? 0.0 : grad_(j);
+      norm2 += g * g;
+      grad_(j) = g * scale_(j);
     }
     avoid = std::sqrt(norm2) > params_.ignore_limit_thresh;
-    if (avoid) {
-      for (Eigen::Index j = 0; j < n; ++j) grad_(j) *= scale_(j);
-    }
   }
 
   double w = 0, lam = 0;

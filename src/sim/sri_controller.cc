@@ -175,6 +175,16 @@ void rotate(double* x, double* y, Eigen::Index len, double c, double s) {
 constexpr int known_min(int a, int b) { return a > 0 && b > 0 ? std::min(a, b) : 0; }
 constexpr int known_max(int a, int b) { return a > 0 && b > 0 ? std::max(a, b) : 0; }
 
+// one joint's term of joint_limit_gradient
+double limit_gradient(double q, double lo, double hi) {
+  const double range = hi - lo;
+  const double margin = 1e-3 * range;
+  const double qc = std::clamp(q, lo + margin, hi - margin);
+  const double ab = (hi - qc) * (qc - lo);
+  // d/dq [range^2 / (4 a b)] with a = hi - q, b = q - lo
+  return range * range * (2 * qc - hi - lo) / (4 * ab * ab);
+}
+
 }  // namespace
 
 const char* to_string(SriStatus s) {
@@ -197,6 +207,9 @@ SriController::SriController(const SriParams& params, SriJoints joints, const Sr
   if (setup_status_ == SriStatus::Ok) setup_status_ = check_joints(joints_);
   if (setup_status_ == SriStatus::Ok) setup_status_ = check_costs(costs_);
   set_mode(mode_);
+  for (std::size_t j = 0; j < joints_.limited.size(); ++j) {
+    if (joints_.limited[j]) limited_.push_back(static_cast<Eigen::Index>(j));
+  }
 }
 
 void SriController::set_mode(SriMode m) {
@@ -292,12 +305,13 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
   // null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space of Js)
   bool avoid = false;
   if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
-    grad_.resize(n);
-    joint_limit_gradient(q, joints_, grad_);
-    // |grad H| over the active joints; grad_ becomes S grad H (used only when avoiding)
+    // grad H over the limited, active joints (as joint_limit_gradient) and its norm; grad_
+    // holds S grad H (used only when avoiding)
+    grad_.setZero(n);
     double norm2 = 0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double g = scale_(j) == 0 ? 0.0 : grad_(j);
+    for (const Eigen::Index j : limited_) {
+      if (scale_(j) == 0) continue;
+      const double g = limit_gradient(q(j), joints_.lower(j), joints_.upper(j));
       norm2 += g * g;
       grad_(j) = g * scale_(j);
     }
@@ -628,21 +642,8 @@ void SriController::decompose_sized() {
 void joint_limit_gradient(const Eigen::Ref<const Eigen::VectorXd>& q, const SriJoints& joints,
                           Eigen::Ref<Eigen::VectorXd> grad) {
   assert(q.size() == joints.lower.size() && grad.size() == q.size());
-  const double* lower = joints.lower.data();
-  const double* upper = joints.upper.data();
   for (Eigen::Index j = 0; j < q.size(); ++j) {
-    if (!joints.limited[static_cast<std::size_t>(j)]) {
-      grad(j) = 0;
-      continue;
-    }
-    const double lo = lower[j];
-    const double hi = upper[j];
-    const double range = hi - lo;
-    const double margin = 1e-3 * range;
-    const double qc = std::clamp(q(j), lo + margin, hi - margin);
-    const double ab = (hi - qc) * (qc - lo);
-    // d/dq [range^2 / (4 a b)] with a = hi - q, b = q - lo
-    grad(j) = range * range * (2 * qc - hi - lo) / (4 * ab * ab);
+    grad(j) = joints.limited[static_cast<std::size_t>(j)] ? limit_gradient(q(j), joints.lower(j), joints.upper(j)) : 0.0;
   }
 }
 

@@ -137,6 +137,7 @@ class SriController {
   // effector); larger ones go to the SVD
   static constexpr int kFastMaxRows = 6;
 
+  std::vector<Eigen::Index> limited_;  // the joints with position limits (indices into q)
   Eigen::VectorXd mode_scale_;  // n: column scale 1/sqrt(cost) in mode_, 0 for DOFs the mode leaves out
 
   // scratch reused across calls

@@ -46,6 +46,9 @@ target_compile_definitions(d2k_lib PUBLIC
   D2K_VERSION="${PROJECT_VERSION}"
   D2K_DATA_DIR="${D2K_DATA_DIR}")
 target_compile_definitions(d2k_lib PRIVATE D2K_INSTALLED_DATA_DIR="${D2K_INSTALLED_DATA_DIR}")
+# nothing reads errno after a math function: without it sqrt is one instruction, not a test
+# and a branch to the library (the same results, bit for bit)
+target_compile_options(d2k_lib PRIVATE -fno-math-errno)
 
 file(GLOB_RECURSE D2K_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(d2k ${D2K_CLI_SOURCES})

@@ -122,6 +122,17 @@ double braking_speed(double distance, double max_acc, double dt) {
   return (m + f) * max_acc * dt;
 }
 
+double braking_cap_distance(double cap, double max_acc, double dt) {
+  // braking_distance grows with speed and is never below cap^2 / (2 a), so at twice the
+  // distance needed to stop from cap (plus a step at cap) braking_speed is about sqrt(2) cap,
+  // on the lattice and on the continuous curve alike; cap^2 / a stands in when dt^2 underflows
+  return std::max(2 * braking_distance(cap, max_acc, dt), cap * cap / max_acc) + 2 * cap * dt;
+}
+
+double PathFollower::braking_limit(double distance, double cap, double far, double acc, double dt) {
+  return distance > far ? cap : std::min(cap, braking_speed(distance, acc, dt));
+}
+
 PathFollower::PathFollower(PathSpec spec) : spec_(std::move(spec)) {
   validate(spec_);
   gains_ = path_gains(spec_);
@@ -223,9 +234,16 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
   // advance past every via point reached (the last one always counts as a stop point)
   const int n = static_cast<int>(points_.size());
   auto is_stop = [&](int i) { return points_[i].stop || i == n - 1; };
+  // what remains to the target, straight and as a rotation; kept for the command below
+  Eigen::Vector3d e, rot;
+  double d = 0, th = 0;  // m, rad: |e|, |rot|
   while (!done()) {
     const Point& t = points_[target_];
-    if ((t.position - p).norm() >= t.tol || angle_between(q, t.orientation) >= t.angle_tol) break;
+    e = t.position - p;
+    d = e.norm();
+    rot = rotation_vector(q, t.orientation);
+    th = rot.norm();
+    if (d >= t.tol || th >= t.angle_tol) break;
     if (is_stop(target_) && speed >= t.v_tol) break;
     current_ = target_++;
     progress_ = 0;
@@ -251,16 +269,17 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     // cross a pass-through point slowly enough to land inside its tolerances
     const Point& t = points_[target_];
     const bool stop = is_stop(target_);
-    const Eigen::Vector3d e = t.position - p;
-    const double d = e.norm();
-    const Eigen::Vector3d rot = rotation_vector(q, t.orientation);
-    const double th = rot.norm();
-    double lin_cap = std::min(spec_.vel, braking_speed(d + rest_len_[target_], spec_.max_acc, dt));
-    double ang_cap = std::min(spec_.omega, braking_speed(th + rest_angle_[target_], spec_.max_omega_dot, dt));
-    if (!stop) {
-      lin_cap = std::min(lin_cap, crossing_speed(d, t.tol, spec_.max_acc, dt));
-      ang_cap = std::min(ang_cap, crossing_speed(th, t.angle_tol, spec_.max_omega_dot, dt));
+    if (dt != braking_dt_) {
+      braking_dt_ = dt;
+      lin_far_ = braking_cap_distance(spec_.vel, spec_.max_acc, dt);
+      ang_far_ = braking_cap_distance(spec_.omega, spec_.max_omega_dot, dt);
     }
+    double lin_cap = braking_limit(d + rest_len_[target_], spec_.vel, lin_far_, spec_.max_acc, dt);
+    double ang_cap = braking_limit(th + rest_angle_[target_], spec_.omega, ang_far_, spec_.max_omega_dot, dt);
+    // crossing_speed(x, ...) >= braking_speed(x, ...), so beyond far it leaves the cap alone
+    if (!stop && !(d > lin_far_)) lin_cap = std::min(lin_cap, crossing_speed(d, t.tol, spec_.max_acc, dt));
+    if (!stop && !(th > ang_far_))
+      ang_cap = std::min(ang_cap, crossing_speed(th, t.angle_tol, spec_.max_omega_dot, dt));
     // near a stop point the proportional laws kp d and qkp theta
     const double s_lin = stop ? std::min(lin_cap, gains_.kp * d) : lin_cap;
     const double s_ang = stop ? std::min(ang_cap, gains_.qkp * th) : ang_cap;

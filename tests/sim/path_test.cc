@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -270,6 +271,28 @@ TEST(BrakingSpeed, StopsExactlyAfterTheDistance) {
   // close to sqrt(2 a d) for long distances, and that for vanishing steps
   EXPECT_NEAR(braking_speed(100, a, 0.001), std::sqrt(2 * a * 100), 0.002);
   EXPECT_DOUBLE_EQ(braking_speed(100, a, 1e-200), std::sqrt(2 * a * 100));
+}
+
+// the follower skips braking_speed beyond braking_cap_distance: there the limits
+// min(cap, braking_speed(x)) and min(cap, crossing speed = braking_speed(x + more)) must be
+// exactly cap, for steps from far finer to far coarser than the braking takes
+TEST(BrakingSpeed, BeyondTheCapDistanceTheCapHolds) {
+  std::mt19937 rng(7);
+  auto log_uniform = [&](double lo, double hi) {
+    return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(rng));
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const double cap = log_uniform(1e-3, 1e2), a = log_uniform(1e-2, 1e3);
+    const double dt = i % 100 == 0 ? 1e-200 : log_uniform(1e-6, 10);
+    const double far = braking_cap_distance(cap, a, dt);
+    ASSERT_TRUE(far > 0 && std::isfinite(far)) << cap << " " << a << " " << dt;
+    const double x = far * (i % 10 == 0 ? 1 : log_uniform(1, 1e6));
+    const double more = i % 2 == 0 ? 0 : log_uniform(1e-9, 1e3) * far;
+    ASSERT_EQ(std::min(cap, braking_speed(x, a, dt)), cap) << cap << " " << a << " " << dt << " " << x;
+    ASSERT_EQ(std::min(cap, braking_speed(x + more, a, dt)), cap) << cap << " " << a << " " << dt << " " << x;
+    // by a margin far above rounding
+    ASSERT_GT(braking_speed(x, a, dt), 1.2 * cap) << cap << " " << a << " " << dt << " " << x;
+  }
 }
 
 // follows a two-stop-point straight path from its start and checks the whole run

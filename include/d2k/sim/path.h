@@ -72,6 +72,11 @@ PathGains path_gains(const PathSpec& spec);
 // 0 for distance <= 0
 double braking_speed(double distance, double max_acc, double dt);
 
+// a distance beyond which braking_speed(distance, max_acc, dt) exceeds cap by far more than
+// rounding (about sqrt(2) cap), so a limit min(cap, braking_speed(...)) is cap there without
+// evaluating the braking formula
+double braking_cap_distance(double cap, double max_acc, double dt);
+
 // pose and twist of a relative path's frame, in world coordinates; twist.linear is the
 // velocity of the frame's origin
 struct FrameMotion {
@@ -148,6 +153,8 @@ class PathFollower {
   };
   Segment segment() const;
   void require_frame(bool given) const;
+  // min(cap, braking_speed(distance, acc, dt)), skipping the formula beyond far
+  static double braking_limit(double distance, double cap, double far, double acc, double dt);
 
   PathSpec spec_;
   PathGains gains_;
@@ -166,6 +173,11 @@ class PathFollower {
   double progress_ = 0;             // 0..1, furthest projection onto the current segment
   Eigen::Vector3d ep_ = Eigen::Vector3d::Zero();  // m s, integral of the position error
   Twist last_;                      // path frame: last command
+  // braking_cap_distance of vel and omega for the step braking_dt_ (0: none yet); dt is
+  // usually the same at every call, so they are computed once
+  double braking_dt_ = 0;           // s
+  double lin_far_ = 0;              // m
+  double ang_far_ = 0;              // rad
 };
 
 }  // namespace d2k

@@ -20,6 +20,10 @@ void require_positive(double x, const std::string& what) {
     throw std::invalid_argument("path: " + what + " must be positive and finite, found " + number(x));
 }
 
+// below this x, atan(x) = x (1 - x^2 / 3 + x^4 / 5) to double rounding (the next term,
+// x^6 / 7, is under 2e-19 of it)
+constexpr double small_angle_tangent = 1e-3;
+
 // axis * angle of the shortest rotation taking `from` to `to` (both unit), in the
 // coordinates both are expressed in: to = exp(result) * from
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to) {
@@ -27,6 +31,13 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& from, const Eigen::Qua
   if (r.w() < 0) r.coeffs() = -r.coeffs();
   const double sn = r.vec().norm();
   if (sn == 0) return Eigen::Vector3d::Zero();
+  // angle / sn = 2 atan(x) / sn with x = sn / w; for the small angles of a tracked
+  // orientation by atan's series, which is exact to rounding there and far cheaper
+  if (sn < small_angle_tangent * r.w()) {
+    const double inv_w = 1 / r.w();
+    const double x2 = (sn * inv_w) * (sn * inv_w);
+    return r.vec() * (2 * inv_w * (1 - x2 * (1.0 / 3 - x2 / 5)));
+  }
   return r.vec() * (2 * std::atan2(sn, r.w()) / sn);
 }
 
@@ -115,6 +126,8 @@ double braking_speed(double distance, double max_acc, double dt) {
   // with speed (m + f) a dt, m whole and 0 <= f < 1, the steps until rest cover
   // a dt^2 (m + 1)(f + m / 2); invert that for the given distance
   const double delta = distance / (max_acc * dt * dt);
+  // within the last step (m = 0 for sure, f = delta): the formula below without its sqrt
+  if (delta < 0.5) return delta * max_acc * dt;
   // past ~1e24 steps' worth the lattice is finer than doubles: the continuous curve
   if (!(delta < 1e24)) return std::sqrt(2 * max_acc * distance);
   const double m = std::floor((std::sqrt(1 + 8 * delta) - 1) / 2);
@@ -222,8 +235,9 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
   const Eigen::Vector3d r = tcp.translation() - f.pose.translation();
   const Eigen::Vector3d frame_v = f.twist.linear + f.twist.angular.cross(r);  // frame velocity at the TCP
   const Eigen::Vector3d p = into_path(r);
+  // (a rotation matrix gives a unit quaternion to rounding: no normalisation)
   const Eigen::Quaterniond q =
-      (moving ? Eigen::Quaterniond(R.transpose() * tcp.linear()) : Eigen::Quaterniond(tcp.linear())).normalized();
+      moving ? Eigen::Quaterniond(R.transpose() * tcp.linear()) : Eigen::Quaterniond(tcp.linear());
   const double speed = into_path(tcp_velocity.linear - frame_v).norm();
   if (!started_) {
     started_ = true;

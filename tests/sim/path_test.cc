@@ -512,6 +512,28 @@ TEST(PathFollower, ApproachesTheStartFirst) {
   EXPECT_LT(arr[0].speed, *spec.points[0].v_tol);
 }
 
+// small rotations take atan's series instead of atan2: still the exact rotation vector to
+// rounding (cross-checked against Eigen's angle-axis), on both sides of the switch
+TEST(PathFollower, OrientationErrorOfSmallRotationsIsExactToRounding) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> exponent(-12, -1);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Quaterniond qt = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const double angle = std::pow(10.0, exponent(rng));
+    // q is qt turned back by angle, so the rotation from q to qt is angle about axis
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(-angle, axis) * qt;
+    PathFollower f(spec_of({via(true, {0, 0, 0}, qt)}));
+    // (the follower normalises both, a change of their last digits)
+    const Eigen::AngleAxisd expected(qt.normalized() * q.normalized().conjugate());
+    const Eigen::Vector3d error = f.orientation_error(q);
+    // relative to the rotation the product actually holds (q's own rounding is absolute)
+    EXPECT_NEAR((error - expected.angle() * expected.axis()).norm(), 0, 1e-15 * expected.angle()) << angle;
+    EXPECT_NEAR(error.norm(), angle, 1e-15) << angle;
+  }
+}
+
 TEST(PathFollower, SinglePointPathIsDoneWhereItStarts) {
   PathFollower f(spec_of({via(true, {1, 2, 3})}));
   const Twist v = f.compute_velocity(pose_at({1, 2, 3.0005}), {}, 0.01);

@@ -29,31 +29,41 @@ constexpr double small_angle_tangent = 1e-3;
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to) {
   Eigen::Quaterniond r = to * from.conjugate();
   if (r.w() < 0) r.coeffs() = -r.coeffs();
-  const double sn = r.vec().norm();
-  if (sn == 0) return Eigen::Vector3d::Zero();
   // angle / sn = 2 atan(x) / sn with x = sn / w; for the small angles of a tracked
-  // orientation by atan's series, which is exact to rounding there and far cheaper
-  if (sn < small_angle_tangent * r.w()) {
-    const double inv_w = 1 / r.w();
-    const double x2 = (sn * inv_w) * (sn * inv_w);
-    return r.vec() * (2 * inv_w * (1 - x2 * (1.0 / 3 - x2 / 5)));
+  // orientation by atan's series, which is exact to rounding there and needs no sqrt or atan2
+  const double sn2 = r.vec().squaredNorm();
+  const double w = r.w();
+  if (sn2 < small_angle_tangent * small_angle_tangent * (w * w)) {
+    const double inv_w = 1 / w;
+    const double x2 = sn2 * (inv_w * inv_w);
+    return r.vec() * (2 * inv_w * (1 - x2 * (1.0 / 3 - x2 * (1.0 / 5))));
   }
-  return r.vec() * (2 * std::atan2(sn, r.w()) / sn);
+  const double sn = std::sqrt(sn2);
+  if (sn == 0) return Eigen::Vector3d::Zero();
+  return r.vec() * (2 * std::atan2(sn, w) / sn);
 }
 
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return rotation_vector(a, b).norm();
 }
 
+// |v| <= bound for certain, without a sqrt: the squared norm is short of bound^2 by far more
+// than rounding, so |v| computed in full could not exceed bound either
+bool clearly_within(const Eigen::Vector3d& v, double bound) {
+  return v.squaredNorm() < bound * bound * (1 - 1e-12);
+}
+
 // x moved towards goal by at most step (the acceleration bound of one step)
 Eigen::Vector3d step_towards(const Eigen::Vector3d& x, const Eigen::Vector3d& goal, double step) {
   const Eigen::Vector3d delta = goal - x;
+  if (clearly_within(delta, step)) return goal;
   const double n = delta.norm();
   return n > step ? Eigen::Vector3d(x + delta * (step / n)) : goal;
 }
 
 // x shortened to at most length cap
 Eigen::Vector3d saturate(const Eigen::Vector3d& x, double cap) {
+  if (clearly_within(x, cap)) return x;
   const double n = x.norm();
   return n > cap ? Eigen::Vector3d(x * (cap / n)) : x;
 }

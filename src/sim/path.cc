@@ -238,7 +238,8 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
   // the TCP in path coordinates (a world path is a relative path in a frame at rest; it skips
   // the frame's identity products, which change no digit)
   const bool moving = frame.has_value();
-  const FrameMotion f = moving ? *frame : FrameMotion{};
+  static const FrameMotion at_rest;  // (a reference: no copy of the frame per call)
+  const FrameMotion& f = moving ? *frame : at_rest;
   const Eigen::Matrix3d R = f.pose.linear();
   auto into_path = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R.transpose() * v) : v; };
   auto into_world = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R * v) : v; };
@@ -308,8 +309,11 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     const double s_lin = stop ? std::min(lin_cap, gains_.kp * d) : lin_cap;
     const double s_ang = stop ? std::min(ang_cap, gains_.qkp * th) : ang_cap;
 
-    const Eigen::Vector3d u = d > 0 ? Eigen::Vector3d(e / d) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d axis = th > 0 ? Eigen::Vector3d(rot / th) : Eigen::Vector3d::Zero();
+    // (reciprocals: each remainder divides several times; 0 when there is none)
+    const double inv_d = d > 0 ? 1 / d : 0;      // 1/m
+    const double inv_th = th > 0 ? 1 / th : 0;   // 1/rad
+    const Eigen::Vector3d u = e * inv_d;
+    const Eigen::Vector3d axis = rot * inv_th;
     // commands at the given speeds: integral term near a stop point, never faster than the
     // TCP can stop from, then the acceleration and speed bounds
     auto linear_command = [&](double speed) {
@@ -335,11 +339,11 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     // Jacobian changes the trajectory)
     if (t_ang > t_lin * (1 + 1e-9)) {
       cmd.angular = angular_command(s_ang);
-      const double rate = std::max(0.0, cmd.angular.dot(axis)) / th;  // 1/s
+      const double rate = std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
       cmd.linear = linear_command(std::min(lin_cap, rate * d));
     } else {
       cmd.linear = linear_command(s_lin);
-      const double rate = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d : 0;  // 1/s
+      const double rate = std::max(0.0, cmd.linear.dot(u)) * inv_d;  // 1/s
       cmd.angular = angular_command(std::min(ang_cap, rate * th));
     }
     if (spec_.link_path) {
@@ -348,8 +352,8 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
       // fraction of that line per step as the command covers of the TCP's remainder.
       const Eigen::Vector3d c = f.com;
       const Eigen::Vector3d goal = (q * t.orientation.conjugate()) * (c - t.position);
-      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d
-                                : th > 0 ? std::max(0.0, cmd.angular.dot(axis)) / th : 0.0;  // 1/s
+      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) * inv_d
+                                : std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
       link_v = frac * (goal - (c - p));
     }
   }

@@ -20,29 +20,50 @@ void require_positive(double x, const std::string& what) {
     throw std::invalid_argument("path: " + what + " must be positive and finite, found " + number(x));
 }
 
+// below this x, atan(x) = x (1 - x^2 / 3 + x^4 / 5) to double rounding (the next term,
+// x^6 / 7, is under 2e-19 of it)
+constexpr double small_angle_tangent = 1e-3;
+
 // axis * angle of the shortest rotation taking `from` to `to` (both unit), in the
 // coordinates both are expressed in: to = exp(result) * from
 Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to) {
   Eigen::Quaterniond r = to * from.conjugate();
   if (r.w() < 0) r.coeffs() = -r.coeffs();
-  const double sn = r.vec().norm();
+  // angle / sn = 2 atan(x) / sn with x = sn / w; for the small angles of a tracked
+  // orientation by atan's series, which is exact to rounding there and needs no sqrt or atan2
+  const double sn2 = r.vec().squaredNorm();
+  const double w = r.w();
+  if (sn2 < small_angle_tangent * small_angle_tangent * (w * w)) {
+    const double inv_w = 1 / w;
+    const double x2 = sn2 * (inv_w * inv_w);
+    return r.vec() * (2 * inv_w * (1 - x2 * (1.0 / 3 - x2 * (1.0 / 5))));
+  }
+  const double sn = std::sqrt(sn2);
   if (sn == 0) return Eigen::Vector3d::Zero();
-  return r.vec() * (2 * std::atan2(sn, r.w()) / sn);
+  return r.vec() * (2 * std::atan2(sn, w) / sn);
 }
 
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return rotation_vector(a, b).norm();
 }
 
+// |v| <= bound for certain, without a sqrt: the squared norm is short of bound^2 by far more
+// than rounding, so |v| computed in full could not exceed bound either
+bool clearly_within(const Eigen::Vector3d& v, double bound) {
+  return v.squaredNorm() < bound * bound * (1 - 1e-12);
+}
+
 // x moved towards goal by at most step (the acceleration bound of one step)
 Eigen::Vector3d step_towards(const Eigen::Vector3d& x, const Eigen::Vector3d& goal, double step) {
   const Eigen::Vector3d delta = goal - x;
+  if (clearly_within(delta, step)) return goal;
   const double n = delta.norm();
   return n > step ? Eigen::Vector3d(x + delta * (step / n)) : goal;
 }
 
 // x shortened to at most length cap
 Eigen::Vector3d saturate(const Eigen::Vector3d& x, double cap) {
+  if (clearly_within(x, cap)) return x;
   const double n = x.norm();
   return n > cap ? Eigen::Vector3d(x * (cap / n)) : x;
 }
@@ -115,11 +136,24 @@ double braking_speed(double distance, double max_acc, double dt) {
   // with speed (m + f) a dt, m whole and 0 <= f < 1, the steps until rest cover
   // a dt^2 (m + 1)(f + m / 2); invert that for the given distance
   const double delta = distance / (max_acc * dt * dt);
+  // within the last step (m = 0 for sure, f = delta): the formula below without its sqrt
+  if (delta < 0.5) return delta * max_acc * dt;
   // past ~1e24 steps' worth the lattice is finer than doubles: the continuous curve
   if (!(delta < 1e24)) return std::sqrt(2 * max_acc * distance);
   const double m = std::floor((std::sqrt(1 + 8 * delta) - 1) / 2);
   const double f = std::clamp(delta / (m + 1) - m / 2, 0.0, 1.0);
   return (m + f) * max_acc * dt;
+}
+
+double braking_cap_distance(double cap, double max_acc, double dt) {
+  // braking_distance grows with speed and is never below cap^2 / (2 a), so at twice the
+  // distance needed to stop from cap (plus a step at cap) braking_speed is about sqrt(2) cap,
+  // on the lattice and on the continuous curve alike; cap^2 / a stands in when dt^2 underflows
+  return std::max(2 * braking_distance(cap, max_acc, dt), cap * cap / max_acc) + 2 * cap * dt;
+}
+
+double PathFollower::braking_limit(double distance, double cap, double far, double acc, double dt) {
+  return distance > far ? cap : std::min(cap, braking_speed(distance, acc, dt));
 }
 
 PathFollower::PathFollower(PathSpec spec) : spec_(std::move(spec)) {
@@ -204,15 +238,17 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
   // the TCP in path coordinates (a world path is a relative path in a frame at rest; it skips
   // the frame's identity products, which change no digit)
   const bool moving = frame.has_value();
-  const FrameMotion f = moving ? *frame : FrameMotion{};
+  static const FrameMotion at_rest;  // (a reference: no copy of the frame per call)
+  const FrameMotion& f = moving ? *frame : at_rest;
   const Eigen::Matrix3d R = f.pose.linear();
   auto into_path = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R.transpose() * v) : v; };
   auto into_world = [&](const Eigen::Vector3d& v) { return moving ? Eigen::Vector3d(R * v) : v; };
   const Eigen::Vector3d r = tcp.translation() - f.pose.translation();
   const Eigen::Vector3d frame_v = f.twist.linear + f.twist.angular.cross(r);  // frame velocity at the TCP
   const Eigen::Vector3d p = into_path(r);
+  // (a rotation matrix gives a unit quaternion to rounding: no normalisation)
   const Eigen::Quaterniond q =
-      (moving ? Eigen::Quaterniond(R.transpose() * tcp.linear()) : Eigen::Quaterniond(tcp.linear())).normalized();
+      moving ? Eigen::Quaterniond(R.transpose() * tcp.linear()) : Eigen::Quaterniond(tcp.linear());
   const double speed = into_path(tcp_velocity.linear - frame_v).norm();
   if (!started_) {
     started_ = true;
@@ -223,9 +259,16 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
   // advance past every via point reached (the last one always counts as a stop point)
   const int n = static_cast<int>(points_.size());
   auto is_stop = [&](int i) { return points_[i].stop || i == n - 1; };
+  // what remains to the target, straight and as a rotation; kept for the command below
+  Eigen::Vector3d e, rot;
+  double d = 0, th = 0;  // m, rad: |e|, |rot|
   while (!done()) {
     const Point& t = points_[target_];
-    if ((t.position - p).norm() >= t.tol || angle_between(q, t.orientation) >= t.angle_tol) break;
+    e = t.position - p;
+    d = e.norm();
+    rot = rotation_vector(q, t.orientation);
+    th = rot.norm();
+    if (d >= t.tol || th >= t.angle_tol) break;
     if (is_stop(target_) && speed >= t.v_tol) break;
     current_ = target_++;
     progress_ = 0;
@@ -251,22 +294,26 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     // cross a pass-through point slowly enough to land inside its tolerances
     const Point& t = points_[target_];
     const bool stop = is_stop(target_);
-    const Eigen::Vector3d e = t.position - p;
-    const double d = e.norm();
-    const Eigen::Vector3d rot = rotation_vector(q, t.orientation);
-    const double th = rot.norm();
-    double lin_cap = std::min(spec_.vel, braking_speed(d + rest_len_[target_], spec_.max_acc, dt));
-    double ang_cap = std::min(spec_.omega, braking_speed(th + rest_angle_[target_], spec_.max_omega_dot, dt));
-    if (!stop) {
-      lin_cap = std::min(lin_cap, crossing_speed(d, t.tol, spec_.max_acc, dt));
-      ang_cap = std::min(ang_cap, crossing_speed(th, t.angle_tol, spec_.max_omega_dot, dt));
+    if (dt != braking_dt_) {
+      braking_dt_ = dt;
+      lin_far_ = braking_cap_distance(spec_.vel, spec_.max_acc, dt);
+      ang_far_ = braking_cap_distance(spec_.omega, spec_.max_omega_dot, dt);
     }
+    double lin_cap = braking_limit(d + rest_len_[target_], spec_.vel, lin_far_, spec_.max_acc, dt);
+    double ang_cap = braking_limit(th + rest_angle_[target_], spec_.omega, ang_far_, spec_.max_omega_dot, dt);
+    // crossing_speed(x, ...) >= braking_speed(x, ...), so beyond far it leaves the cap alone
+    if (!stop && !(d > lin_far_)) lin_cap = std::min(lin_cap, crossing_speed(d, t.tol, spec_.max_acc, dt));
+    if (!stop && !(th > ang_far_))
+      ang_cap = std::min(ang_cap, crossing_speed(th, t.angle_tol, spec_.max_omega_dot, dt));
     // near a stop point the proportional laws kp d and qkp theta
     const double s_lin = stop ? std::min(lin_cap, gains_.kp * d) : lin_cap;
     const double s_ang = stop ? std::min(ang_cap, gains_.qkp * th) : ang_cap;
 
-    const Eigen::Vector3d u = d > 0 ? Eigen::Vector3d(e / d) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d axis = th > 0 ? Eigen::Vector3d(rot / th) : Eigen::Vector3d::Zero();
+    // (reciprocals: each remainder divides several times; 0 when there is none)
+    const double inv_d = d > 0 ? 1 / d : 0;      // 1/m
+    const double inv_th = th > 0 ? 1 / th : 0;   // 1/rad
+    const Eigen::Vector3d u = e * inv_d;
+    const Eigen::Vector3d axis = rot * inv_th;
     // commands at the given speeds: integral term near a stop point, never faster than the
     // TCP can stop from, then the acceleration and speed bounds
     auto linear_command = [&](double speed) {
@@ -292,11 +339,11 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     // Jacobian changes the trajectory)
     if (t_ang > t_lin * (1 + 1e-9)) {
       cmd.angular = angular_command(s_ang);
-      const double rate = std::max(0.0, cmd.angular.dot(axis)) / th;  // 1/s
+      const double rate = std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
       cmd.linear = linear_command(std::min(lin_cap, rate * d));
     } else {
       cmd.linear = linear_command(s_lin);
-      const double rate = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d : 0;  // 1/s
+      const double rate = std::max(0.0, cmd.linear.dot(u)) * inv_d;  // 1/s
       cmd.angular = angular_command(std::min(ang_cap, rate * th));
     }
     if (spec_.link_path) {
@@ -305,8 +352,8 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
       // fraction of that line per step as the command covers of the TCP's remainder.
       const Eigen::Vector3d c = f.com;
       const Eigen::Vector3d goal = (q * t.orientation.conjugate()) * (c - t.position);
-      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) / d
-                                : th > 0 ? std::max(0.0, cmd.angular.dot(axis)) / th : 0.0;  // 1/s
+      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) * inv_d
+                                : std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
       link_v = frac * (goal - (c - p));
     }
   }

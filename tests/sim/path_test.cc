@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -272,6 +273,28 @@ TEST(BrakingSpeed, StopsExactlyAfterTheDistance) {
   EXPECT_DOUBLE_EQ(braking_speed(100, a, 1e-200), std::sqrt(2 * a * 100));
 }
 
+// the follower skips braking_speed beyond braking_cap_distance: there the limits
+// min(cap, braking_speed(x)) and min(cap, crossing speed = braking_speed(x + more)) must be
+// exactly cap, for steps from far finer to far coarser than the braking takes
+TEST(BrakingSpeed, BeyondTheCapDistanceTheCapHolds) {
+  std::mt19937 rng(7);
+  auto log_uniform = [&](double lo, double hi) {
+    return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(rng));
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const double cap = log_uniform(1e-3, 1e2), a = log_uniform(1e-2, 1e3);
+    const double dt = i % 100 == 0 ? 1e-200 : log_uniform(1e-6, 10);
+    const double far = braking_cap_distance(cap, a, dt);
+    ASSERT_TRUE(far > 0 && std::isfinite(far)) << cap << " " << a << " " << dt;
+    const double x = far * (i % 10 == 0 ? 1 : log_uniform(1, 1e6));
+    const double more = i % 2 == 0 ? 0 : log_uniform(1e-9, 1e3) * far;
+    ASSERT_EQ(std::min(cap, braking_speed(x, a, dt)), cap) << cap << " " << a << " " << dt << " " << x;
+    ASSERT_EQ(std::min(cap, braking_speed(x + more, a, dt)), cap) << cap << " " << a << " " << dt << " " << x;
+    // by a margin far above rounding
+    ASSERT_GT(braking_speed(x, a, dt), 1.2 * cap) << cap << " " << a << " " << dt << " " << x;
+  }
+}
+
 // follows a two-stop-point straight path from its start and checks the whole run
 void follow_straight_two_point_path(const PathSpec& spec) {
   PathFollower f(spec);
@@ -487,6 +510,28 @@ TEST(PathFollower, ApproachesTheStartFirst) {
   const auto arr = arrivals(steps);
   ASSERT_EQ(arr.size(), 2u);
   EXPECT_LT(arr[0].speed, *spec.points[0].v_tol);
+}
+
+// small rotations take atan's series instead of atan2: still the exact rotation vector to
+// rounding (cross-checked against Eigen's angle-axis), on both sides of the switch
+TEST(PathFollower, OrientationErrorOfSmallRotationsIsExactToRounding) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> exponent(-12, -1);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Quaterniond qt = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d axis = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const double angle = std::pow(10.0, exponent(rng));
+    // q is qt turned back by angle, so the rotation from q to qt is angle about axis
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(-angle, axis) * qt;
+    PathFollower f(spec_of({via(true, {0, 0, 0}, qt)}));
+    // (the follower normalises both, a change of their last digits)
+    const Eigen::AngleAxisd expected(qt.normalized() * q.normalized().conjugate());
+    const Eigen::Vector3d error = f.orientation_error(q);
+    // relative to the rotation the product actually holds (q's own rounding is absolute)
+    EXPECT_NEAR((error - expected.angle() * expected.axis()).norm(), 0, 1e-15 * expected.angle()) << angle;
+    EXPECT_NEAR(error.norm(), angle, 1e-15) << angle;
+  }
 }
 
 TEST(PathFollower, SinglePointPathIsDoneWhereItStarts) {

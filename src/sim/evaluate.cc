@@ -64,6 +64,24 @@ class Simulation {
     const Eigen::Index na = static_cast<Eigen::Index>(actuated_.size());
     for (Eigen::VectorXd* v : {&pid_qdot_, &pid_q_, &pid_qd_, &pid_inertia_, &pid_bias_, &pid_peak_}) v->resize(na);
     for (Eigen::Index i = 0; i < na; ++i) pid_peak_[i] = actuated_info_[i]->peak;
+    // reciprocals of the ratings: the saturation metrics multiply every step; 0 (no rating) never raises a max
+    inv_peak_.resize(na);
+    inv_continuous_.resize(na);
+    for (Eigen::Index i = 0; i < na; ++i) {
+      const DesignDof& f = *actuated_info_[i];
+      inv_peak_[i] = f.peak > 0 ? 1 / f.peak : 0;
+      inv_continuous_[i] = f.continuous > 0 ? 1 / f.continuous : 0;
+    }
+    const Eigen::Index nb = static_cast<Eigen::Index>(d.beams.size());
+    beam_tip_deflection_.resize(nb);
+    beam_tip_slope_.resize(nb);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      beam_tip_deflection_[b] = d.beams[b].tip_deflection;
+      beam_tip_slope_[b] = d.beams[b].tip_slope;
+    }
+    beam_across2_.resize(nb);
+    beam_reach2_.resize(nb);
+    beam_tip_world_.resize(3, nb);
     relative_paths_ = std::any_of(t_.paths.begin(), t_.paths.end(),
                                   [](const TaskPath& p) { return p.spec.frame == PathFrame::relative; });
     completion_.assign(t_.paths.size(), 0.0);
@@ -426,8 +444,8 @@ class Simulation {
       const int dof = actuated_[i];
       const DesignDof& f = *actuated_info_[i];
       const double need = dynamic ? pid_.saturation()[i] * f.peak : std::abs(effort_[dof]);
-      if (f.peak > 0) peak_sat = std::max(peak_sat, need / f.peak);
-      if (f.continuous > 0) cont_sat = std::max(cont_sat, need / f.continuous);
+      peak_sat = std::max(peak_sat, need * inv_peak_[i]);
+      cont_sat = std::max(cont_sat, need * inv_continuous_[i]);
       power += std::abs(effort_[dof] * data_->qvel[dof]);
     }
     mt[int(MetricId::ActuatorSaturation)].add(peak_sat, dt);
@@ -461,19 +479,25 @@ class Simulation {
   }
 
   // tool deflection from the links bending as cantilevers: sum of tip deflections plus each
-  // tip slope times the distance on to the farthest tool
-  double deflection() const {
-    double total = 0;
-    for (const auto& beam : d_.beams) {
+  // tip slope times the distance on to the farthest tool. Per beam only what needs its
+  // body's pose; the distances and square roots then over all beams at once (one beam at a
+  // time they are the loop's latency).
+  double deflection() {
+    for (size_t b = 0; b < d_.beams.size(); ++b) {
+      const DesignBeam& beam = d_.beams[b];
       const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat + 9 * beam.body);
-      const Eigen::Vector3d u = R * beam.axis;
-      const Eigen::Vector3d tip = R * beam.tip + Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * beam.body);
-      double reach2 = 0;
-      for (int site : d_.tcp_site)
-        reach2 = std::max(reach2, (Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site) - tip).squaredNorm());
-      total += std::sqrt(u.x() * u.x() + u.y() * u.y()) * (beam.tip_deflection + beam.tip_slope * std::sqrt(reach2));
+      // |u x z|^2 of the beam's world direction u: its horizontal part
+      const double ux = R.row(0).dot(beam.axis), uy = R.row(1).dot(beam.axis);
+      beam_across2_[b] = ux * ux + uy * uy;
+      beam_tip_world_.col(b) = R * beam.tip + Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * beam.body);
     }
-    return total;
+    beam_reach2_.setZero();
+    for (int site : d_.tcp_site) {
+      const mjtNum* x = data_->site_xpos + 3 * site;
+      beam_reach2_ = beam_reach2_.max((beam_tip_world_.row(0) - x[0]).square() + (beam_tip_world_.row(1) - x[1]).square() +
+                                      (beam_tip_world_.row(2) - x[2]).square());
+    }
+    return (beam_across2_.sqrt() * (beam_tip_deflection_ + beam_tip_slope_ * beam_reach2_.sqrt())).sum();
   }
 
   void record_completion() {
@@ -582,6 +606,11 @@ class Simulation {
   long collision_steps_ = 0, limit_steps_ = 0;
   bool colliding_now_ = false;
   ContactScratch contact_scratch_;  // the kinematic collision check's
+  Eigen::ArrayXd inv_peak_, inv_continuous_;  // 1/N(m) per actuated dof, 0 when not rated
+  Eigen::Array<double, 1, Eigen::Dynamic> beam_tip_deflection_, beam_tip_slope_;  // per beam, as in DesignBeam (m, rad)
+  // per beam, each step: |u x z|^2 and the squared distance on to the farthest tool (m^2)
+  Eigen::Array<double, 1, Eigen::Dynamic> beam_across2_, beam_reach2_;
+  Eigen::Array<double, 3, Eigen::Dynamic, Eigen::RowMajor> beam_tip_world_;  // m, world; rows x, y, z
   std::string stop_reason_;
   Clock::time_point start_;
 };

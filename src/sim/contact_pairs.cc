@@ -117,6 +117,33 @@ CountedPairs counted_geom_pairs(const mjModel* m, const std::vector<int>& robot_
     out.pairs.push_back(found[i].second);
     out.group_pairs.back().end = static_cast<int>(i + 1);
   }
+  for (size_t i = 0; i < out.group_pairs.size(); ++i) {
+    const GroupPair& gp = out.group_pairs[i];
+    const ContactGroup &a = out.groups[gp.group1], &b = out.groups[gp.group2];
+    if ((a.plane >= 0) != (b.plane >= 0)) {
+      PlaneTest t;
+      const int plane = a.plane >= 0 ? a.plane : b.plane;
+      // a world geom's pose is its model pose: the world body's frame is the identity
+      mjtNum R[9];
+      mju_quat2Mat(R, m->geom_quat + 4 * plane);
+      for (int k = 0; k < 3; ++k) {
+        t.point[k] = m->geom_pos[3 * plane + k];
+        t.normal[k] = R[3 * k + 2];
+      }
+      t.group = a.plane >= 0 ? gp.group2 : gp.group1;
+      t.radius = out.groups[t.group].radius;
+      t.group_pair = static_cast<int>(i);
+      out.plane_tests.push_back(t);
+    } else {
+      SphereTest t;
+      t.group1 = gp.group1;
+      t.group2 = gp.group2;
+      const mjtNum reach = a.radius + b.radius;
+      if (a.plane < 0 && std::isfinite(reach)) t.reach2 = reach * reach;
+      t.group_pair = static_cast<int>(i);
+      out.sphere_tests.push_back(t);
+    }
+  }
   return out;
 }
 
@@ -171,24 +198,6 @@ void world_centre(const mjData* d, const ContactGroup& g, mjtNum* out) {
   for (int k = 0; k < 3; ++k) out[k] = x[k] + R[3 * k] * g.centre[0] + R[3 * k + 1] * g.centre[1] + R[3 * k + 2] * g.centre[2];
 }
 
-// the two groups' spheres (centres ca, cb) are apart, or a sphere is above a plane by more
-// than its radius
-bool groups_apart(const mjData* d, GeomPoses& poses, const ContactGroup& a, const mjtNum* ca, const ContactGroup& b,
-                  const mjtNum* cb) {
-  if (a.plane >= 0 && b.plane >= 0) return false;
-  if (a.plane >= 0 || b.plane >= 0) {
-    const bool a_is_plane = a.plane >= 0;
-    const ContactGroup& other = a_is_plane ? b : a;
-    if (!std::isfinite(other.radius)) return false;
-    const int plane = a_is_plane ? a.plane : b.plane;
-    poses.pose(plane);
-    return height_above(d, plane, a_is_plane ? cb : ca) > other.radius;
-  }
-  const mjtNum reach = a.radius + b.radius;
-  if (!std::isfinite(reach)) return false;
-  return apart(ca, cb, reach);
-}
-
 }  // namespace
 
 bool any_contact(const mjModel* m, mjData* d, const CountedPairs& counted, ContactScratch& s) {
@@ -200,12 +209,27 @@ bool any_contact(const mjModel* m, mjData* d, const CountedPairs& counted, Conta
   s.centre.resize(3 * counted.groups.size());
   ++s.call;
   for (size_t i = 0; i < counted.groups.size(); ++i) world_centre(d, counted.groups[i], s.centre.data() + 3 * i);
+  // the group pairs not proven apart, collected without a branch per pair (a NaN centre
+  // proves nothing: its pair is tested)
+  s.near.resize(counted.group_pairs.size());
+  const mjtNum* c = s.centre.data();
+  int n_near = 0;
+  for (const SphereTest& t : counted.sphere_tests) {
+    const mjtNum *a = c + 3 * t.group1, *b = c + 3 * t.group2;
+    const mjtNum dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    s.near[n_near] = t.group_pair;
+    n_near += !(dx * dx + dy * dy + dz * dz > t.reach2);
+  }
+  for (const PlaneTest& t : counted.plane_tests) {
+    const mjtNum* x = c + 3 * t.group;
+    const mjtNum height = (x[0] - t.point[0]) * t.normal[0] + (x[1] - t.point[1]) * t.normal[1] + (x[2] - t.point[2]) * t.normal[2];
+    s.near[n_near] = t.group_pair;
+    n_near += !(height > t.radius);
+  }
   GeomPoses poses(m, d, s);
   mjContact con[mjMAXCONPAIR];
-  for (const GroupPair& gp : counted.group_pairs) {
-    if (groups_apart(d, poses, counted.groups[gp.group1], s.centre.data() + 3 * gp.group1, counted.groups[gp.group2],
-                     s.centre.data() + 3 * gp.group2))
-      continue;
+  for (int k = 0; k < n_near; ++k) {
+    const GroupPair& gp = counted.group_pairs[s.near[k]];
     for (int i = gp.begin; i < gp.end; ++i) {
       const GeomPair& p = counted.pairs[i];
       const mjtNum* x2 = poses.position(p.g2);

@@ -124,5 +124,35 @@ TEST(ContactPairs, CountedPairsLeaveOutWhatNeverCounts) {
   EXPECT_TRUE(test::prepare(t, robot).counted_pairs.pairs.empty());
 }
 
+// the flat bounding tests cover every group pair once, a plane's with the pose MuJoCo gives it
+TEST(ContactPairs, BoundingTestsCoverEveryGroupPairOnceWithThePlanesWorldPoses) {
+  Task t = test::bundled_task("arm_path");
+  t.collisions.obstacles.push_back(cube_obstacle(Eigen::Vector3d(0.45, 0.0, 0.4)));
+  const Design d = test::prepare(t, test::bundled_robot("arm_path"));
+  const mjModel* m = d.model->get();
+  MjDataPtr data = d.model->make_data();
+  mj_kinematics(m, data.get());
+  const CountedPairs& c = d.counted_pairs;
+  std::vector<int> seen(c.group_pairs.size(), 0);
+  for (const SphereTest& s : c.sphere_tests) {
+    ++seen.at(s.group_pair);
+    EXPECT_EQ(s.group1, c.group_pairs[s.group_pair].group1);
+    EXPECT_EQ(s.group2, c.group_pairs[s.group_pair].group2);
+  }
+  ASSERT_FALSE(c.plane_tests.empty()) << "the floor";
+  for (const PlaneTest& p : c.plane_tests) {
+    ++seen.at(p.group_pair);
+    const GroupPair& gp = c.group_pairs[p.group_pair];
+    const int plane = std::max(c.groups[gp.group1].plane, c.groups[gp.group2].plane);
+    ASSERT_GE(plane, 0);
+    EXPECT_EQ(c.groups[p.group].plane, -1);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(p.point[k], data->geom_xpos[3 * plane + k]);
+      EXPECT_EQ(p.normal[k], data->geom_xmat[9 * plane + 3 * k + 2]);
+    }
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+}
+
 }  // namespace
 }  // namespace d2k

@@ -36,10 +36,30 @@ struct GroupPair {
   int begin = 0, end = 0;
 };
 
+// a group pair's geoms may touch unless the groups' spheres are apart
+struct SphereTest {
+  int group1 = 0, group2 = 0;
+  mjtNum reach2 = INFINITY;  // m^2, the squared sum of the radii; infinite: never apart (a plane pair, an unbounded geom)
+  int group_pair = 0;        // index in group_pairs
+};
+
+// a group pair's geoms may touch unless the sphere of its group is above its world plane by more than the radius
+struct PlaneTest {
+  mjtNum point[3] = {0, 0, 0};   // m, world: the plane geom's position
+  mjtNum normal[3] = {0, 0, 1};  // unit, world: its z axis
+  mjtNum radius = 0;             // m, the other group's (may be infinite)
+  int group = 0;                 // the other group
+  int group_pair = 0;            // index in group_pairs
+};
+
 struct CountedPairs {
   std::vector<ContactGroup> groups;
   std::vector<GroupPair> group_pairs;
   std::vector<GeomPair> pairs;  // by group pair
+  // every group pair's bounding test exactly once, in one of the lists: flat loops without
+  // per-pair branches (world planes do not move, so their poses are the model's)
+  std::vector<SphereTest> sphere_tests;
+  std::vector<PlaneTest> plane_tests;
 };
 
 // whether a contact between two bodies counts as a collision: one of them belongs to the
@@ -59,6 +79,7 @@ struct ContactScratch {
   std::vector<mjtNum> centre;    // 3 per group: its sphere's centre in the world (m)
   std::vector<unsigned> placed;  // per geom: the call that last wrote its geom_xpos
   std::vector<unsigned> turned;  // per geom: the call that last wrote its geom_xmat
+  std::vector<int> near;         // the group pairs whose bounding tests passed in this call
   unsigned call = 0;             // calls so far
 };
 

@@ -205,7 +205,9 @@ try {
     // play: the frame advances by itself
     const before = await view.evaluate(() => window.d2kViewer.frame);
     await view.locator('#play').click();
-    await view.waitForTimeout(800);
+    // wait for the first frame change rather than a fixed time: under load a software-rendered
+    // page can take seconds to draw its next animation frame
+    await view.waitForFunction((b) => window.d2kViewer.frame !== b, before, { timeout: 15000 }).catch(() => {});
     const after = await view.evaluate(() => window.d2kViewer.frame);
     await view.locator('#play').click();
     check('play advances the trajectory', after > before, 'frame ' + before + ' to ' + after);

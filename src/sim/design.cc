@@ -194,6 +194,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
     }
   }
   d.counted_pairs = counted_geom_pairs(m, d.robot_body, d.body_distance, d.task->collisions);
+  d.dynamics_plan = plan_inverse_dynamics(m);
   return d;
 }
 

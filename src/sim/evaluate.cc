@@ -47,7 +47,7 @@ class Simulation {
       : d_(d), t_(*d.task), m_(d.model->get()), data_(data), trace_(trace),
         sri_(t_.sri, sri_joints(d), t_.costs),
         stuck_(t_.sri.min_rate, std::max(1, static_cast<int>(std::ceil(t_.stuck_time / t_.dt)))),
-        pid_(t_.pid), dynamics_plan_(plan_inverse_dynamics(m_)), dynamics_scratch_(make_inverse_dynamics_scratch(m_)) {
+        pid_(t_.pid), dynamics_scratch_(make_inverse_dynamics_scratch(m_)) {
     const int nv = m_->nv;
     jp_.resize(3, nv);
     jr_.resize(3, nv);
@@ -356,7 +356,7 @@ class Simulation {
       qacc = (qdot_ - qvel) / dt;
       qvel = qdot_;
       if (sample) {
-        joint_efforts(m_, dynamics_plan_, data_, data_->qvel, data_->qacc, dynamics_scratch_, effort_.data());
+        joint_efforts(m_, d_.dynamics_plan, data_, data_->qvel, data_->qacc, dynamics_scratch_, effort_.data());
         for (int i = 0; i < m_->nv; ++i) effort_[i] += m_->dof_armature[i] * qacc[i];
         add_tool_force_efforts();
         sample_metrics(dynamic);
@@ -587,8 +587,7 @@ class Simulation {
   SriController sri_;
   StuckDetector stuck_;
   PidController pid_;
-  InverseDynamicsPlan dynamics_plan_;        // the kinematic steps' effort recursion
-  InverseDynamicsScratch dynamics_scratch_;  // its per-body working space
+  InverseDynamicsScratch dynamics_scratch_;  // per-body working space of the effort recursion
   std::vector<PathFollower> followers_;
   std::vector<const TaskPath*> paths_;
   std::vector<int> actuated_;       // dofs with an actuator

@@ -81,6 +81,12 @@ double crossing_speed(double d, double tol, double max_acc, double dt) {
   return braking_speed(d + braking_distance(tol / dt, max_acc, dt), max_acc, dt);
 }
 
+// min(cap, braking_speed(distance, acc, dt)), without the formula beyond far
+// (braking_cap_distance), where the cap holds anyway
+double braking_limit(double distance, double cap, double far, double acc, double dt) {
+  return distance > far ? cap : std::min(cap, braking_speed(distance, acc, dt));
+}
+
 }  // namespace
 
 void validate(const PathSpec& spec) {
@@ -150,10 +156,6 @@ double braking_cap_distance(double cap, double max_acc, double dt) {
   // distance needed to stop from cap (plus a step at cap) braking_speed is about sqrt(2) cap,
   // on the lattice and on the continuous curve alike; cap^2 / a stands in when dt^2 underflows
   return std::max(2 * braking_distance(cap, max_acc, dt), cap * cap / max_acc) + 2 * cap * dt;
-}
-
-double PathFollower::braking_limit(double distance, double cap, double far, double acc, double dt) {
-  return distance > far ? cap : std::min(cap, braking_speed(distance, acc, dt));
 }
 
 PathFollower::PathFollower(PathSpec spec) : spec_(std::move(spec)) {

@@ -19,6 +19,9 @@ constexpr int kMaxSweeps = 60;
 // error grows with its inverse; below it the SVD takes over)
 constexpr double kFastMinConditioning = 1e-4;
 
+// the sigma_k^2 / sigma_1^2 the Gram path proves before it solves: lambda0 or that floor
+double certified_conditioning(const SriParams& p) { return std::max(p.lambda0, kFastMinConditioning); }
+
 bool non_negative(double x) { return std::isfinite(x) && x >= 0; }
 
 SriStatus check_params(const SriParams& p) {
@@ -322,7 +325,7 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
   Eigen::Index r = 0;
   // next to a step whose conditioning was well below the Gram path's certificate, this one's
   // is too (the Jacobian moves little per step): the SVD, which it would come to, starts at once
-  const bool try_gram = last_conditioning_ >= 0.25 * std::max(params_.lambda0, kFastMinConditioning);
+  const bool try_gram = last_conditioning_ >= 0.25 * certified_conditioning(params_);
   if (try_gram && solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
     last_conditioning_ = 1;
   } else {
@@ -484,7 +487,7 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     for (int b = 0; b < K; ++b) row += std::abs(b <= a ? gram[a + b * K] : gram[b + a * K]);
     norm_inf = std::max(norm_inf, row);
   }
-  const double shift = std::max(params_.lambda0, kFastMinConditioning) * norm_inf;
+  const double shift = certified_conditioning(params_) * norm_inf;
   Eigen::Array2d pairs[K * K];
   for (int b = 0; b < K; ++b) {
     for (int a = b; a < K; ++a) pairs[a + b * K] = Eigen::Array2d(gram[a + b * K] - (a == b ? shift : 0.0), gram[a + b * K]);

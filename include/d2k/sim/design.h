@@ -13,6 +13,7 @@
 #include "d2k/model/configuration.h"
 #include "d2k/model/mechanism.h"
 #include "d2k/sim/contact_pairs.h"
+#include "d2k/sim/inverse_dynamics.h"
 #include "d2k/sim/task.h"
 
 namespace d2k {
@@ -55,6 +56,7 @@ struct Design {
   std::vector<DesignBeam> beams;
   std::vector<std::vector<int>> body_distance;  // joints between two robot bodies (self-collision mode 1)
   CountedPairs counted_pairs;                   // the geom pairs the task's collisionDetector counts
+  InverseDynamicsPlan dynamics_plan;            // the kinematic steps' effort recursion over the model
   double robot_mass = 0;                        // kg, without payloads
 };
 

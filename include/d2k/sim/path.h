@@ -153,8 +153,6 @@ class PathFollower {
   };
   Segment segment() const;
   void require_frame(bool given) const;
-  // min(cap, braking_speed(distance, acc, dt)), skipping the formula beyond far
-  static double braking_limit(double distance, double cap, double far, double acc, double dt);
 
   PathSpec spec_;
   PathGains gains_;

@@ -17,7 +17,6 @@ namespace d2k {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using RowJac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // a design failure found while simulating: ends the evaluation with this reason
@@ -49,8 +48,7 @@ class Simulation {
         stuck_(t_.sri.min_rate, std::max(1, static_cast<int>(std::ceil(t_.stuck_time / t_.dt)))),
         pid_(t_.pid), dynamics_scratch_(make_inverse_dynamics_scratch(m_)) {
     const int nv = m_->nv;
-    jp_.resize(3, nv);
-    jr_.resize(3, nv);
+    site_jac_.resize(6, nv);
     q_.resize(nv);
     qdot_.resize(nv);
     effort_ = Eigen::VectorXd::Zero(nv);
@@ -227,23 +225,27 @@ class Simulation {
       return;
     }
     body_kinematics(m_, data_);
-    mj_comPos(m_, data_);
+    com_positions(m_, data_);
     if (relative_paths_) mj_comVel(m_, data_);
   }
 
   // every tool slower than the phase's thresholds
   bool tools_still(int k) {
     for (size_t f = 0; f < followers_.size(); ++f) {
-      const Twist tw = tool_twist(d_.tcp_site[paths_[f]->end_point]);
+      const Twist tw = tool_twist(d_.tcp_site[paths_[f]->end_point], site_jac_.data(), 6);
       if (tw.linear.norm() > t_.pos_thresh[k] || tw.angular.norm() > t_.orientation_thresh[k]) return false;
     }
     return true;
   }
 
-  Twist tool_twist(int site) {
-    mj_jacSite(m_, data_, jp_.data(), jr_.data(), site);
-    const Eigen::Map<const Eigen::VectorXd> qvel(data_->qvel, m_->nv);
-    return {jp_ * qvel, jr_ * qvel};
+  // the tool's Jacobian at `site` into the 6 x nv block at jac (leading dimension ld, as for
+  // site_jacobian), and the tool's twist
+  Twist tool_twist(int site, double* jac, int ld) {
+    site_jacobian(m_, data_, site, jac, ld);
+    using Block = Eigen::Map<const Eigen::Matrix<double, 6, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
+    const Eigen::Matrix<double, 6, 1> v =
+        Block(jac, 6, m_->nv, Eigen::OuterStride<>(ld)) * Eigen::Map<const Eigen::VectorXd>(data_->qvel, m_->nv);
+    return {v.head<3>(), v.tail<3>()};
   }
 
   // the moving frame of a relative path: a carried payload or the robot's base link
@@ -273,9 +275,7 @@ class Simulation {
       const TaskPath& p = *paths_[f];
       const int site = d_.tcp_site[p.end_point];
       const Pose tcp = site_pose(data_, site);
-      const Twist tw = tool_twist(site);
-      jac_.block(6 * f, 0, 3, m_->nv) = jp_;
-      jac_.block(6 * f + 3, 0, 3, m_->nv) = jr_;
+      const Twist tw = tool_twist(site, jac_.data() + 6 * f, rows);
       const Twist cmd = followers_[f].compute_velocity(tcp, tw, t_.dt, frame_of(p));
       xdot_.segment<3>(6 * f) = cmd.linear;
       xdot_.segment<3>(6 * f + 3) = cmd.angular;
@@ -598,8 +598,8 @@ class Simulation {
   Eigen::VectorXd pid_qdot_, pid_q_, pid_qd_, pid_inertia_, pid_bias_, pid_peak_;
   bool relative_paths_ = false;     // some path moves with a body: refresh body velocities
   std::vector<double> completion_;  // per task path
-  Eigen::MatrixXd jac_;
-  RowJac jp_, jr_;
+  Eigen::MatrixXd jac_;  // 6 per path x nv: the stacked tool Jacobians the SRI solves with
+  Eigen::Matrix<double, 6, Eigen::Dynamic> site_jac_;  // 6 x nv: one tool's, to check it is still
   Eigen::VectorXd xdot_, q_, qdot_, effort_;
   double time_ = 0;
   long collision_steps_ = 0, limit_steps_ = 0;

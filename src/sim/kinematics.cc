@@ -1,7 +1,8 @@
-// The body pass of MuJoCo 2.2.2's mj_kinematics (engine_core_smooth.c). Every product below is
-// written in the order MuJoCo's vector functions (engine_util_spatial.c, engine_util_blas.c)
-// take, so that each result is the same double (tests/sim/kinematics_test.cc holds them equal
-// bit for bit); inline, so a body costs its arithmetic rather than twenty library calls.
+// The body pass of MuJoCo 2.2.2's mj_kinematics, its mj_comPos (engine_core_smooth.c) and
+// mj_jac (engine_support.c). Every product below is written in the order MuJoCo's vector
+// functions (engine_util_spatial.c, engine_util_blas.c) take, so that each result is the same
+// double (tests/sim/kinematics_test.cc holds them equal bit for bit); inline, so a body costs
+// its arithmetic rather than twenty library calls.
 #include "d2k/sim/kinematics.h"
 
 #include <cmath>
@@ -109,6 +110,48 @@ inline void place_in_body(const mjData* d, int b, mjtByte sameframe, const mjtNu
   for (int k = 0; k < 9; ++k) xmat[k] = R[k];
 }
 
+// res = a x b
+inline void cross(mjtNum* res, const mjtNum* a, const mjtNum* b) {
+  const mjtNum x = a[1] * b[2] - a[2] * b[1];
+  const mjtNum y = a[2] * b[0] - a[0] * b[2];
+  const mjtNum z = a[0] * b[1] - a[1] * b[0];
+  res[0] = x;
+  res[1] = y;
+  res[2] = z;
+}
+
+// the inertia of a body of `mass` with principal moments `inertia` along the columns of R
+// (its inertial frame), about a point `dif` behind its centre of mass: cinert's layout
+// (3 diagonal, 3 off-diagonal moments, mass * dif, mass)
+inline void inertia_at(mjtNum* res, const mjtNum* inertia, const mjtNum* R, const mjtNum* dif, mjtNum mass) {
+  // R diag(inertia) R^T, from the rows of diag(inertia) R^T
+  const mjtNum t[9] = {R[0] * inertia[0], R[3] * inertia[0], R[6] * inertia[0],
+                       R[1] * inertia[1], R[4] * inertia[1], R[7] * inertia[1],
+                       R[2] * inertia[2], R[5] * inertia[2], R[8] * inertia[2]};
+  res[0] = R[0] * t[0] + R[1] * t[3] + R[2] * t[6];
+  res[1] = R[3] * t[1] + R[4] * t[4] + R[5] * t[7];
+  res[2] = R[6] * t[2] + R[7] * t[5] + R[8] * t[8];
+  res[3] = R[0] * t[1] + R[1] * t[4] + R[2] * t[7];
+  res[4] = R[0] * t[2] + R[1] * t[5] + R[2] * t[8];
+  res[5] = R[3] * t[2] + R[4] * t[5] + R[5] * t[8];
+  // the parallel-axis terms
+  res[0] += mass * (dif[1] * dif[1] + dif[2] * dif[2]);
+  res[1] += mass * (dif[0] * dif[0] + dif[2] * dif[2]);
+  res[2] += mass * (dif[0] * dif[0] + dif[1] * dif[1]);
+  res[3] -= mass * dif[0] * dif[1];
+  res[4] -= mass * dif[0] * dif[2];
+  res[5] -= mass * dif[1] * dif[2];
+  for (int k = 0; k < 3; ++k) res[6 + k] = mass * dif[k];
+  res[9] = mass;
+}
+
+// a rotation DOF about `axis` through a point `offset` from the centre it is expressed at:
+// [axis; axis x offset]
+inline void rotation_dof(mjtNum* res, const mjtNum* axis, const mjtNum* offset) {
+  for (int k = 0; k < 3; ++k) res[k] = axis[k];
+  cross(res + 3, axis, offset);
+}
+
 // the frame of body b from its parent's frame and its joints
 void place_body(const mjModel* m, mjData* d, int b) {
   mjtNum pos[3], quat[4];
@@ -195,6 +238,94 @@ void body_kinematics(const mjModel* m, mjData* d) {
   for (int s = 0; s < m->nsite; ++s)
     place_in_body(d, m->site_bodyid[s], m->site_sameframe[s], m->site_pos + 3 * s, m->site_quat + 4 * s,
                   d->site_xpos + 3 * s, d->site_xmat + 9 * s);
+}
+
+void com_positions(const mjModel* m, mjData* d) {
+  const int nbody = m->nbody;
+  mjMARKSTACK;
+  mjtNum* mass = mj_stackAlloc(d, nbody);  // of each subtree (kg)
+  for (int b = 0; b < nbody; ++b) mass[b] = 0;
+  for (int k = 0; k < 3 * nbody; ++k) d->subtree_com[k] = 0;
+  // children before parents: mass-weighted sums, handed on before each becomes a centre
+  for (int b = nbody - 1; b >= 0; --b) {
+    mjtNum* com = d->subtree_com + 3 * b;
+    const mjtNum* at = d->xipos + 3 * b;
+    for (int k = 0; k < 3; ++k) com[k] += at[k] * m->body_mass[b];
+    mass[b] += m->body_mass[b];
+    if (b > 0) {
+      const int parent = m->body_parentid[b];
+      for (int k = 0; k < 3; ++k) d->subtree_com[3 * parent + k] += com[k];
+      mass[parent] += mass[b];
+    }
+    if (mass[b] < mjMINVAL) {
+      for (int k = 0; k < 3; ++k) com[k] = at[k];
+    } else {
+      const mjtNum inverse = 1.0 / mjMAX(mjMINVAL, mass[b]);
+      for (int k = 0; k < 3; ++k) com[k] = com[k] * inverse;
+    }
+  }
+  mjFREESTACK;
+  for (int b = 1; b < nbody; ++b) {
+    const mjtNum* root = d->subtree_com + 3 * m->body_rootid[b];
+    const mjtNum* at = d->xipos + 3 * b;
+    const mjtNum dif[3] = {at[0] - root[0], at[1] - root[1], at[2] - root[2]};
+    inertia_at(d->cinert + 10 * b, m->body_inertia + 3 * b, d->ximat + 9 * b, dif, m->body_mass[b]);
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    mjtNum* dof = d->cdof + 6 * m->jnt_dofadr[j];
+    const int body = m->jnt_bodyid[j];
+    const mjtNum* root = d->subtree_com + 3 * m->body_rootid[body];
+    const mjtNum* anchor = d->xanchor + 3 * j;
+    const mjtNum offset[3] = {root[0] - anchor[0], root[1] - anchor[1], root[2] - anchor[2]};
+    switch (m->jnt_type[j]) {
+      case mjJNT_FREE:
+        // three world translations, then three turns as for a ball
+        for (int k = 0; k < 18; ++k) dof[k] = 0;
+        for (int k = 0; k < 3; ++k) dof[3 + 7 * k] = 1;
+        dof += 18;
+        [[fallthrough]];
+      case mjJNT_BALL:
+        // about the body's own axes (the columns of its frame)
+        for (int k = 0; k < 3; ++k) {
+          const mjtNum* R = d->xmat + 9 * body;
+          const mjtNum axis[3] = {R[k], R[k + 3], R[k + 6]};
+          rotation_dof(dof + 6 * k, axis, offset);
+        }
+        break;
+      case mjJNT_SLIDE:
+        for (int k = 0; k < 3; ++k) {
+          dof[k] = 0;
+          dof[3 + k] = d->xaxis[3 * j + k];
+        }
+        break;
+      case mjJNT_HINGE:
+        rotation_dof(dof, d->xaxis + 3 * j, offset);
+        break;
+    }
+  }
+}
+
+void site_jacobian(const mjModel* m, const mjData* d, int site, mjtNum* jac, int ld) {
+  for (int j = 0; j < m->nv; ++j) {
+    for (int r = 0; r < 6; ++r) jac[r + j * ld] = 0;
+  }
+  int body = m->site_bodyid[site];
+  const mjtNum* point = d->site_xpos + 3 * site;
+  const mjtNum* root = d->subtree_com + 3 * m->body_rootid[body];
+  const mjtNum offset[3] = {point[0] - root[0], point[1] - root[1], point[2] - root[2]};
+  // the DOFs that move the site: the nearest body with some, then their ancestors
+  while (body > 0 && m->body_dofnum[body] == 0) body = m->body_parentid[body];
+  if (body == 0) return;
+  for (int j = m->body_dofadr[body] + m->body_dofnum[body] - 1; j >= 0; j = m->dof_parentid[j]) {
+    const mjtNum* dof = d->cdof + 6 * j;
+    mjtNum* col = jac + j * ld;
+    mjtNum turn[3];
+    cross(turn, dof, offset);
+    for (int k = 0; k < 3; ++k) {
+      col[k] = dof[3 + k] + turn[k];
+      col[3 + k] = dof[k];
+    }
+  }
 }
 
 }  // namespace d2k

@@ -1,5 +1,7 @@
-// body_kinematics against mj_kinematics: at random poses every body, inertial frame, joint
-// anchor and axis and site comes out as the same double, and the geoms are left alone. Real
+// body_kinematics, com_positions and site_jacobian against mj_kinematics, mj_comPos and
+// mj_jacSite: at random poses every body, inertial frame, joint anchor and axis and site,
+// subtree centre of mass, com-frame inertia, motion DOF and site Jacobian entry comes out as
+// the same double, and the geoms are left alone. Real
 // designs (a fixed arm, a rover with slide and hinge base joints) and a model with every joint
 // type, several joints on one body, a mocap body and unnormalized quaternions.
 #include <gtest/gtest.h>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "d2k/mjcf/compiled_model.h"
 #include "d2k/sim/kinematics.h"
@@ -41,7 +44,9 @@ int compare_at_random_poses(const mjModel* m, int poses, unsigned seed) {
     mju_copy(theirs->mocap_pos, ours->mocap_pos, 3 * m->nmocap);
     mju_copy(theirs->mocap_quat, ours->mocap_quat, 4 * m->nmocap);
     body_kinematics(m, ours.get());
+    com_positions(m, ours.get());
     mj_kinematics(m, theirs.get());
+    mj_comPos(m, theirs.get());
     expect_same("qpos", ours->qpos, theirs->qpos, m->nq);
     expect_same("mocap_quat", ours->mocap_quat, theirs->mocap_quat, 4 * m->nmocap);
     expect_same("xpos", ours->xpos, theirs->xpos, 3 * m->nbody);
@@ -54,7 +59,30 @@ int compare_at_random_poses(const mjModel* m, int poses, unsigned seed) {
     expect_same("site_xpos", ours->site_xpos, theirs->site_xpos, 3 * m->nsite);
     expect_same("site_xmat", ours->site_xmat, theirs->site_xmat, 9 * m->nsite);
     for (int i = 0; i < 3 * m->ngeom; ++i) EXPECT_EQ(ours->geom_xpos[i], -7.5) << "geom_xpos[" << i << "]";
-    compared += 3 * m->nq + 4 * 9 * m->nbody + 6 * m->njnt + 12 * m->nsite;
+    expect_same("subtree_com", ours->subtree_com, theirs->subtree_com, 3 * m->nbody);
+    expect_same("cinert", ours->cinert, theirs->cinert, 10 * m->nbody);
+    expect_same("cdof", ours->cdof, theirs->cdof, 6 * m->nv);
+    compared += 3 * m->nq + 4 * 9 * m->nbody + 6 * m->njnt + 12 * m->nsite + 13 * m->nbody + 6 * m->nv;
+    // each site's Jacobian, in a block of a taller matrix (leading dimension 8) whose other
+    // rows must keep what they held
+    const int ld = 8;
+    std::vector<mjtNum> jac(ld * m->nv), jacp(3 * m->nv), jacr(3 * m->nv), ours_p(3 * m->nv), ours_r(3 * m->nv);
+    for (int s = 0; s < m->nsite; ++s) {
+      std::fill(jac.begin(), jac.end(), 99.0);
+      site_jacobian(m, ours.get(), s, jac.data() + 1, ld);
+      mj_jacSite(m, theirs.get(), jacp.data(), jacr.data(), s);
+      for (int j = 0; j < m->nv; ++j) {
+        EXPECT_EQ(jac[j * ld], 99.0) << "site " << s << ", row above the block, column " << j;
+        EXPECT_EQ(jac[j * ld + 7], 99.0) << "site " << s << ", row below the block, column " << j;
+        for (int k = 0; k < 3; ++k) {
+          ours_p[k * m->nv + j] = jac[j * ld + 1 + k];
+          ours_r[k * m->nv + j] = jac[j * ld + 4 + k];
+        }
+      }
+      expect_same("site jacp", ours_p.data(), jacp.data(), 3 * m->nv);
+      expect_same("site jacr", ours_r.data(), jacr.data(), 3 * m->nv);
+      compared += 6 * m->nv;
+    }
     if (::testing::Test::HasFailure()) break;
   }
   return compared;

@@ -5,15 +5,24 @@
 // its arithmetic rather than twenty library calls.
 #include "d2k/sim/kinematics.h"
 
+#include <Eigen/Core>
 #include <cmath>
 
 namespace d2k {
 namespace {
 
-bool is_unit_quat(const mjtNum* q) { return q[0] == 1 && q[1] == 0 && q[2] == 0 && q[3] == 0; }
+// The passes below are compiled twice on x86-64, for AVX and for the baseline, and the loader
+// picks the one the CPU has: AVX's three-operand forms save the register copies, about 15 % of
+// the instructions. Both do the same IEEE operations in the same order (without
+// FMA), so both give MuJoCo's doubles. A clone calls the baseline version of any helper it
+// does not inline, hence always_inline on each.
+
+[[gnu::always_inline]] inline bool is_unit_quat(const mjtNum* q) {
+  return q[0] == 1 && q[1] == 0 && q[2] == 0 && q[3] == 0;
+}
 
 // res = R v (R row-major)
-inline void rotate_by_mat(mjtNum* res, const mjtNum* R, const mjtNum* v) {
+[[gnu::always_inline]] inline void rotate_by_mat(mjtNum* res, const mjtNum* R, const mjtNum* v) {
   const mjtNum x = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
   const mjtNum y = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
   const mjtNum z = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
@@ -23,7 +32,7 @@ inline void rotate_by_mat(mjtNum* res, const mjtNum* R, const mjtNum* v) {
 }
 
 // res = v turned by the unit quaternion q: v + 2 q_xyz x (q_w v + q_xyz x v)
-inline void rotate_by_quat(mjtNum* res, const mjtNum* q, const mjtNum* v) {
+[[gnu::always_inline]] inline void rotate_by_quat(mjtNum* res, const mjtNum* q, const mjtNum* v) {
   if (is_unit_quat(q)) {
     res[0] = v[0];
     res[1] = v[1];
@@ -39,7 +48,7 @@ inline void rotate_by_quat(mjtNum* res, const mjtNum* q, const mjtNum* v) {
 }
 
 // res = a b (res may not be a or b)
-inline void quat_product(mjtNum* res, const mjtNum* a, const mjtNum* b) {
+[[gnu::always_inline]] inline void quat_product(mjtNum* res, const mjtNum* a, const mjtNum* b) {
   res[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
   res[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
   res[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
@@ -47,7 +56,7 @@ inline void quat_product(mjtNum* res, const mjtNum* a, const mjtNum* b) {
 }
 
 // the row-major rotation matrix of the unit quaternion q
-inline void quat_to_mat(mjtNum* R, const mjtNum* q) {
+[[gnu::always_inline]] inline void quat_to_mat(mjtNum* R, const mjtNum* q) {
   if (is_unit_quat(q)) {
     for (int k = 0; k < 9; ++k) R[k] = k % 4 == 0;
     return;
@@ -67,7 +76,7 @@ inline void quat_to_mat(mjtNum* R, const mjtNum* q) {
 }
 
 // q scaled to unit length; the unit quaternion when it is (almost) zero
-inline void normalize_quat(mjtNum* q) {
+[[gnu::always_inline]] inline void normalize_quat(mjtNum* q) {
   const mjtNum norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (norm < mjMINVAL) {
     q[0] = 1;
@@ -79,7 +88,7 @@ inline void normalize_quat(mjtNum* q) {
 }
 
 // the turn by angle about the unit axis
-inline void axis_angle_quat(mjtNum* q, const mjtNum* axis, mjtNum angle) {
+[[gnu::always_inline]] inline void axis_angle_quat(mjtNum* q, const mjtNum* axis, mjtNum angle) {
   if (angle == 0) {
     q[0] = 1;
     q[1] = q[2] = q[3] = 0;
@@ -94,8 +103,8 @@ inline void axis_angle_quat(mjtNum* q, const mjtNum* axis, mjtNum angle) {
 
 // a frame fixed in body b at (pos, quat), in the world (mj_local2Global): sameframe 1 is the
 // body's frame, 2 its inertial frame
-inline void place_in_body(const mjData* d, int b, mjtByte sameframe, const mjtNum* pos, const mjtNum* quat, mjtNum* xpos,
-                          mjtNum* xmat) {
+[[gnu::always_inline]] inline void place_in_body(const mjData* d, int b, mjtByte sameframe, const mjtNum* pos,
+                                                 const mjtNum* quat, mjtNum* xpos, mjtNum* xmat) {
   if (sameframe == 0) {
     rotate_by_mat(xpos, d->xmat + 9 * b, pos);
     for (int k = 0; k < 3; ++k) xpos[k] += d->xpos[3 * b + k];
@@ -111,7 +120,7 @@ inline void place_in_body(const mjData* d, int b, mjtByte sameframe, const mjtNu
 }
 
 // res = a x b
-inline void cross(mjtNum* res, const mjtNum* a, const mjtNum* b) {
+[[gnu::always_inline]] inline void cross(mjtNum* res, const mjtNum* a, const mjtNum* b) {
   const mjtNum x = a[1] * b[2] - a[2] * b[1];
   const mjtNum y = a[2] * b[0] - a[0] * b[2];
   const mjtNum z = a[0] * b[1] - a[1] * b[0];
@@ -123,7 +132,8 @@ inline void cross(mjtNum* res, const mjtNum* a, const mjtNum* b) {
 // the inertia of a body of `mass` with principal moments `inertia` along the columns of R
 // (its inertial frame), about a point `dif` behind its centre of mass: cinert's layout
 // (3 diagonal, 3 off-diagonal moments, mass * dif, mass)
-inline void inertia_at(mjtNum* res, const mjtNum* inertia, const mjtNum* R, const mjtNum* dif, mjtNum mass) {
+[[gnu::always_inline]] inline void inertia_at(mjtNum* res, const mjtNum* inertia, const mjtNum* R, const mjtNum* dif,
+                                              mjtNum mass) {
   // R diag(inertia) R^T, from the rows of diag(inertia) R^T
   const mjtNum t[9] = {R[0] * inertia[0], R[3] * inertia[0], R[6] * inertia[0],
                        R[1] * inertia[1], R[4] * inertia[1], R[7] * inertia[1],
@@ -147,13 +157,13 @@ inline void inertia_at(mjtNum* res, const mjtNum* inertia, const mjtNum* R, cons
 
 // a rotation DOF about `axis` through a point `offset` from the centre it is expressed at:
 // [axis; axis x offset]
-inline void rotation_dof(mjtNum* res, const mjtNum* axis, const mjtNum* offset) {
+[[gnu::always_inline]] inline void rotation_dof(mjtNum* res, const mjtNum* axis, const mjtNum* offset) {
   for (int k = 0; k < 3; ++k) res[k] = axis[k];
   cross(res + 3, axis, offset);
 }
 
 // the frame of body b from its parent's frame and its joints
-void place_body(const mjModel* m, mjData* d, int b) {
+[[gnu::always_inline]] inline void place_body(const mjModel* m, mjData* d, int b) {
   mjtNum pos[3], quat[4];
   const int first = m->body_jntadr[b];
   if (m->body_jntnum[b] == 1 && m->jnt_type[first] == mjJNT_FREE) {
@@ -221,6 +231,9 @@ void place_body(const mjModel* m, mjData* d, int b) {
 
 }  // namespace
 
+#if defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
 void body_kinematics(const mjModel* m, mjData* d) {
   // the world
   mju_zero3(d->xpos);
@@ -240,28 +253,38 @@ void body_kinematics(const mjModel* m, mjData* d) {
                   d->site_xpos + 3 * s, d->site_xmat + 9 * s);
 }
 
+#if defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
 void com_positions(const mjModel* m, mjData* d) {
   const int nbody = m->nbody;
   mjMARKSTACK;
   mjtNum* mass = mj_stackAlloc(d, nbody);  // of each subtree (kg)
   for (int b = 0; b < nbody; ++b) mass[b] = 0;
   for (int k = 0; k < 3 * nbody; ++k) d->subtree_com[k] = 0;
-  // children before parents: mass-weighted sums, handed on before each becomes a centre
+  // children before parents: mass-weighted sums of centres, each handed on before it becomes
+  // a centre. x and y are added as a pair, z alone, everywhere: a pair loaded from two scalar
+  // stores stalls on store forwarding, every body.
   for (int b = nbody - 1; b >= 0; --b) {
     mjtNum* com = d->subtree_com + 3 * b;
     const mjtNum* at = d->xipos + 3 * b;
-    for (int k = 0; k < 3; ++k) com[k] += at[k] * m->body_mass[b];
-    mass[b] += m->body_mass[b];
+    const mjtNum own = m->body_mass[b];
+    Eigen::Map<Eigen::Array2d>(com) += Eigen::Map<const Eigen::Array2d>(at) * own;
+    com[2] += at[2] * own;
+    mass[b] += own;
     if (b > 0) {
       const int parent = m->body_parentid[b];
-      for (int k = 0; k < 3; ++k) d->subtree_com[3 * parent + k] += com[k];
+      mjtNum* up = d->subtree_com + 3 * parent;
+      Eigen::Map<Eigen::Array2d>(up) += Eigen::Map<const Eigen::Array2d>(com);
+      up[2] += com[2];
       mass[parent] += mass[b];
     }
     if (mass[b] < mjMINVAL) {
       for (int k = 0; k < 3; ++k) com[k] = at[k];
     } else {
       const mjtNum inverse = 1.0 / mjMAX(mjMINVAL, mass[b]);
-      for (int k = 0; k < 3; ++k) com[k] = com[k] * inverse;
+      Eigen::Map<Eigen::Array2d>(com) *= inverse;
+      com[2] *= inverse;
     }
   }
   mjFREESTACK;

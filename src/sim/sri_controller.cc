@@ -178,6 +178,27 @@ void rotate(double* x, double* y, Eigen::Index len, double c, double s) {
 constexpr int known_min(int a, int b) { return a > 0 && b > 0 ? std::min(a, b) : 0; }
 constexpr int known_max(int a, int b) { return a > 0 && b > 0 ? std::max(a, b) : 0; }
 
+}  // namespace
+
+std::vector<JacobiPair> jacobi_rounds(Eigen::Index k) {
+  // the circle method: column 0 stays, the others (and, for odd k, a stand-in k that sits out
+  // whoever it meets) turn one place a round; the p-th from the front meets the p-th from the back
+  const Eigen::Index even = k + k % 2;
+  std::vector<Eigen::Index> seat(static_cast<std::size_t>(even));
+  for (Eigen::Index i = 0; i < even; ++i) seat[static_cast<std::size_t>(i)] = i;
+  std::vector<JacobiPair> pairs;
+  for (Eigen::Index round = 0; round + 1 < even; ++round) {
+    for (Eigen::Index p = 0; p < even / 2; ++p) {
+      const Eigen::Index a = seat[static_cast<std::size_t>(p)], b = seat[static_cast<std::size_t>(even - 1 - p)];
+      if (a < k && b < k) pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::rotate(seat.begin() + 1, seat.end() - 1, seat.end());
+  }
+  return pairs;
+}
+
+namespace {
+
 // one joint's term of joint_limit_gradient
 double limit_gradient(double q, double lo, double hi) {
   const double range = hi - lo;
@@ -593,17 +614,27 @@ void SriController::decompose_sized() {
     }
     norm2[i] = dot<Len>(gi, gi, len);
   }
-  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+  // a sweep visits every pair once, in rounds of pairs that share no column (jacobi_rounds): a
+  // round's rotations are independent, so their chains of a dot product, a division and square
+  // roots run side by side instead of each waiting for the one before
+  if (round_k_ != k) {
+    round_pairs_ = jacobi_rounds(k);
+    round_k_ = k;
+  }
+  const std::size_t per_round = static_cast<std::size_t>(k / 2);
+  turns_.resize(per_round);
+  for (int sweep = 0; sweep < kMaxSweeps && per_round > 0; ++sweep) {
     bool rotated = false;
-    for (Eigen::Index i = 0; i + 1 < k; ++i) {
-      double* gi = g + i * len;
-      for (Eigen::Index j = i + 1; j < k; ++j) {
-        double* gj = g + j * len;
-        const double c = dot<Len>(gi, gj, len);
+    for (std::size_t first = 0; first < round_pairs_.size(); first += per_round) {
+      const JacobiPair* pairs = round_pairs_.data() + first;
+      for (std::size_t p = 0; p < per_round; ++p) {
+        const Eigen::Index i = pairs[p].first, j = pairs[p].second;
+        const double c = dot<Len>(g + i * len, g + j * len, len);
         const double a = norm2[i], b = norm2[j];
         // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
-        if (!(c * c > kOrthoTol * kOrthoTol * a * b)) continue;
-        rotated = true;
+        JacobiTurn& turn = turns_[p];
+        turn.on = c * c > kOrthoTol * kOrthoTol * a * b;
+        if (!turn.on) continue;
         // the smaller root t of t^2 + 2 zeta t - 1 = 0, zeta = (b - a) / 2c, zeroes the pair's
         // inner product. Warm-started rotations are small: there t = t0 (1 - t0^2), t0 = c / (b - a),
         // and cos = 1 - t^2/2 + 3t^4/8 are exact to rounding, and save the square roots.
@@ -619,11 +650,20 @@ void SriController::decompose_sized() {
           t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
           cs = 1 / std::sqrt(1 + t * t);
         }
-        const double sn = cs * t;
-        rotate<Len>(gi, gj, len, cs, sn);
+        turn.cs = cs;
+        turn.sn = cs * t;
+      }
+      for (std::size_t p = 0; p < per_round; ++p) {
+        const JacobiTurn& turn = turns_[p];
+        if (!turn.on) continue;
+        rotated = true;
+        const Eigen::Index i = pairs[p].first, j = pairs[p].second;
+        double* gi = g + i * len;
+        double* gj = g + j * len;
+        rotate<Len>(gi, gj, len, turn.cs, turn.sn);
         norm2[i] = dot<Len>(gi, gi, len);
         norm2[j] = dot<Len>(gj, gj, len);
-        rotate<K>(wm + i * k, wm + j * k, k, cs, sn);
+        rotate<K>(wm + i * k, wm + j * k, k, turn.cs, turn.sn);
       }
     }
     if (!rotated) break;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <vector>
 
 namespace d2k {
 namespace {
@@ -511,6 +513,27 @@ namespace {
 // the decomposition is warm-started from the previous call: along a slowly changing Jacobian,
 // and after a jump in it, every solve still equals the (damped) pseudo-inverse, for wide
 // (6 x 9), square, tall (6 x 3) and two-tool (12 x 14) tasks
+TEST(JacobiRounds, EveryPairOnceInRoundsThatShareNoColumn) {
+  for (Eigen::Index k = 1; k <= 13; ++k) {
+    const std::vector<JacobiPair> pairs = jacobi_rounds(k);
+    ASSERT_EQ(static_cast<Eigen::Index>(pairs.size()), k * (k - 1) / 2) << "k = " << k;
+    const Eigen::Index per_round = k / 2;
+    std::set<JacobiPair> seen;
+    for (std::size_t first = 0; first < pairs.size(); first += static_cast<std::size_t>(per_round)) {
+      std::set<Eigen::Index> used;
+      for (Eigen::Index p = 0; p < per_round; ++p) {
+        const JacobiPair& pair = pairs[first + static_cast<std::size_t>(p)];
+        EXPECT_LT(pair.first, pair.second) << "k = " << k;
+        EXPECT_GE(pair.first, 0);
+        EXPECT_LT(pair.second, k);
+        EXPECT_TRUE(used.insert(pair.first).second && used.insert(pair.second).second)
+            << "k = " << k << ": a column twice in the round from pair " << first;
+        EXPECT_TRUE(seen.insert(pair).second) << "k = " << k << ": pair (" << pair.first << ", " << pair.second << ") again";
+      }
+    }
+  }
+}
+
 TEST(SriController, WarmStartedDecompositionStaysThePseudoInverse) {
   for (const auto& [m, n] : {std::pair<int, int>{6, 9}, {6, 6}, {6, 3}, {12, 14}}) {
     std::srand(7);

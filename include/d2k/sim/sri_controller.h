@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <utility>
 #include <vector>
 
 namespace d2k {
@@ -66,6 +67,13 @@ struct SriResult {
   SriStatus status = SriStatus::Ok;
   bool ok() const { return status == SriStatus::Ok; }
 };
+
+// a pair of columns (first < second) that one Jacobi rotation makes orthogonal
+using JacobiPair = std::pair<Eigen::Index, Eigen::Index>;
+
+// every pair of k columns once, in k - 1 rounds (k rounds for odd k) of k / 2 pairs that share
+// no column, round after round: the order of the SVD's sweeps
+std::vector<JacobiPair> jacobi_rounds(Eigen::Index k);
 
 // the controller; its state is the reference manipulability w_ref (largest w since the last
 // reset or mode change) and reused scratch, so a step allocates nothing once sizes are stable
@@ -148,6 +156,13 @@ class SriController {
   Eigen::MatrixXd g_;         // n x k: js_^T w_ (m x k: js_ w_ when n < m), its columns made orthogonal
   Eigen::VectorXd norm2_;     // k: squared norms of the columns of g_
   std::vector<Eigen::Index> order_;  // columns of g_ and w_ by decreasing norm
+  std::vector<JacobiPair> round_pairs_;  // jacobi_rounds(round_k_)
+  Eigen::Index round_k_ = -1;
+  struct JacobiTurn {
+    bool on;        // the pair is rotated
+    double cs, sn;  // cosine and sine of its rotation
+  };
+  std::vector<JacobiTurn> turns_;  // k / 2: one round's rotations
   Eigen::VectorXd tmp_k_;     // min(m, n)
   Eigen::VectorXd tmp_m_;     // m: J qdot when m is not known when compiling
   Eigen::VectorXd y_;         // n: solution in weighted coordinates

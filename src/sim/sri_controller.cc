@@ -56,49 +56,50 @@ SriStatus check_costs(const SriCosts& c) {
 }
 
 // K x K matrices of the Gram path: column-major, leading dimension K, lower triangle used.
-// Two matrices are factored side by side, entry (i, j) of both in one SSE2 pair: L L^T = A in
-// place of each lower triangle, and the reciprocals of L's diagonal in inverse (K pairs), so
-// that the factor and the solves multiply where they would divide (a division's latency
-// is the critical path of both). False unless every pivot of both is > 0 (a NaN fails too)
+// Two matrices are factored side by side, entry (i, j) of both in one SSE2 pair, as
+// L D L^T = A: L unit lower triangular, its strict lower triangle in place of A's, D on the
+// diagonal, and D's reciprocals in inverse (K pairs). Unlike Cholesky's L L^T it takes no
+// square roots, and one division a column, which are the latency of the factor and the
+// solves. False unless every pivot of both is > 0 (a NaN fails too): A positive definite.
 template <int K>
-bool cholesky_pair_in_place(Eigen::Array2d* a, Eigen::Array2d* inverse) {
+bool ldl_pair_in_place(Eigen::Array2d* a, Eigen::Array2d* inverse) {
 #pragma GCC unroll 6
   for (int j = 0; j < K; ++j) {
+    Eigen::Array2d v[K > 1 ? K - 1 : 1];  // L_jp D_p
+#pragma GCC unroll 6
+    for (int p = 0; p < j; ++p) v[p] = a[j + p * K] * a[p + p * K];
     Eigen::Array2d d = a[j + j * K];
 #pragma GCC unroll 6
-    for (int p = 0; p < j; ++p) d -= a[j + p * K] * a[j + p * K];
+    for (int p = 0; p < j; ++p) d -= a[j + p * K] * v[p];
     if (!(d > 0.0).all()) return false;
-    const Eigen::Array2d ljj = d.sqrt();
-    a[j + j * K] = ljj;
-    inverse[j] = ljj.inverse();
+    a[j + j * K] = d;
+    inverse[j] = d.inverse();
 #pragma GCC unroll 6
     for (int i = j + 1; i < K; ++i) {
       Eigen::Array2d x = a[i + j * K];
 #pragma GCC unroll 6
-      for (int p = 0; p < j; ++p) x -= a[i + p * K] * a[j + p * K];
+      for (int p = 0; p < j; ++p) x -= a[i + p * K] * v[p];
       a[i + j * K] = x * inverse[j];
     }
   }
   return true;
 }
 
-// b = (L L^T)^-1 b for two right-hand sides side by side (one SSE2 pair per row); inverse
-// holds the reciprocals of L's diagonal
+// b = (L D L^T)^-1 b for two right-hand sides side by side (one SSE2 pair per row); l holds
+// L's strict lower triangle, inverse D's reciprocals
 template <int K>
-void cholesky_solve_pair(const double* l, const double* inverse, Eigen::Array2d* b) {
+void ldl_solve_pair(const double* l, const double* inverse, Eigen::Array2d* b) {
 #pragma GCC unroll 6
   for (int i = 0; i < K; ++i) {
-    Eigen::Array2d x = b[i];
 #pragma GCC unroll 6
-    for (int p = 0; p < i; ++p) x -= l[i + p * K] * b[p];
-    b[i] = x * inverse[i];
+    for (int p = 0; p < i; ++p) b[i] -= l[i + p * K] * b[p];
   }
 #pragma GCC unroll 6
-  for (int i = K - 1; i >= 0; --i) {
-    Eigen::Array2d x = b[i];
+  for (int i = 0; i < K; ++i) b[i] *= inverse[i];
 #pragma GCC unroll 6
-    for (int p = i + 1; p < K; ++p) x -= l[p + i * K] * b[p];
-    b[i] = x * inverse[i];
+  for (int i = K - 1; i >= 0; --i) {
+#pragma GCC unroll 6
+    for (int p = i + 1; p < K; ++p) b[i] -= l[p + i * K] * b[p];
   }
 }
 
@@ -518,16 +519,16 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     for (int a = b; a < K; ++a) pairs[a + b * K] = Eigen::Array2d(gram[a + b * K] - (a == b ? shift : 0.0), gram[a + b * K]);
   }
   Eigen::Array2d inverse_pairs[K];
-  if (!cholesky_pair_in_place<K>(pairs, inverse_pairs)) return false;
+  if (!ldl_pair_in_place<K>(pairs, inverse_pairs)) return false;
   double* const l = gram;
   double inverse[K];
   for (int b = 0; b < K; ++b) {
     for (int a = b; a < K; ++a) l[a + b * K] = pairs[a + b * K](1);
     inverse[b] = inverse_pairs[b](1);
   }
-  // w = sqrt(det G) = prod of L's diagonal
+  // w = sqrt(det G) = prod of sqrt(D_i) (a root each, so the product cannot overflow before w does)
   double wk = 1;
-  for (int i = 0; i < K; ++i) wk *= l[i + i * K];
+  for (int i = 0; i < K; ++i) wk *= std::sqrt(l[i + i * K]);
   // damping by the manipulability ratio needs sigma_1: left to the SVD
   if (wk / reference_with(m, K, wk) < params_.mu) return false;
   reference_manipulability(m, K, wk);
@@ -544,7 +545,7 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
       for (Eigen::Index j = 0; j < len; ++j) js_grad += Eigen::Map<const Fixed<K>>(js + j * K) * grad_(j);
       for (int a = 0; a < K; ++a) z[a](1) = js_grad(a);
     }
-    cholesky_solve_pair<K>(l, inverse, z);
+    ldl_solve_pair<K>(l, inverse, z);
     if (avoid) {
       // y = Js^T z_task - step (grad - Js^T z_null) = Js^T (z_task + step z_null) - step grad
       const double step = params_.gradient_step_size;
@@ -560,7 +561,7 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
     // y = G^-1 Js^T xdot, least squares; every direction of the DOFs moves a tool (P = 0), so
     // there is no null space for joint-limit avoidance
     for (int a = 0; a < K; ++a) z[a] = Eigen::Array2d(dot<Len>(js + a * len, xdot, len), 0.0);
-    cholesky_solve_pair<K>(l, inverse, z);
+    ldl_solve_pair<K>(l, inverse, z);
     for (int a = 0; a < K; ++a) y_(a) = z[a](0);
   }
   return true;

@@ -116,7 +116,7 @@ class SriController {
   // the same for k = min(m, n) and len = max(m, n) equal to K and Len when these are > 0
   template <int K, int Len>
   void decompose_sized();
-  // the pseudo-inverse solution through the Cholesky factor of Js Js^T (or of Js^T Js with
+  // the pseudo-inverse solution through the L D L^T factor of Js Js^T (or of Js^T Js with
   // fewer DOFs than rows), where that is exact and needs no damping: Js certainly well
   // conditioned (docs/controllers.md). Writes y_ (and the null-space term), w and the rank; false when
   // the SVD has to decide, with no state changed

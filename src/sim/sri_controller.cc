@@ -15,6 +15,9 @@ constexpr double kRankTol = 1e-9;
 // many sweeps (convergence is quadratic: from the identity a 6x6 takes about six)
 constexpr double kOrthoTol = 1e-12;
 constexpr int kMaxSweeps = 60;
+// a column of the SVD's G whose norm falls below this fraction of the largest is rounding
+// noise of a rank deficiency, far below kRankTol, and is set to zero (see decompose_sized)
+constexpr double kNoiseColumn = 1e-11;
 // the pseudo-inverse through a Gram matrix needs sigma_k^2 / sigma_1^2 at least this (rounding
 // error grows with its inverse; below it the SVD takes over)
 constexpr double kFastMinConditioning = 1e-4;
@@ -633,6 +636,18 @@ void SriController::decompose_sized() {
   turns_.resize(per_round);
   for (int sweep = 0; sweep < kMaxSweeps && per_round > 0; ++sweep) {
     bool rotated = false;
+    // A column of G = A^T W has norm |A^T w_i| >= sigma_k, so one below kNoiseColumn times the
+    // largest (<= sigma_1) exists only when sigma_k < 1e-11 sigma_1: a rank deficiency, whose
+    // singular values count as exact zeros anyway. Such a column is rounding noise; set to zero
+    // (a change of Js of that size) it is done with. Rotated, it came back as new noise nearly
+    // parallel to a signal column, for another eight or ten sweeps until it underflowed.
+    double largest = 0;
+    for (Eigen::Index i = 0; i < k; ++i) largest = std::max(largest, norm2[i]);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      if (norm2[i] == 0 || !(norm2[i] < kNoiseColumn * kNoiseColumn * largest)) continue;
+      for (Eigen::Index a = 0; a < len; ++a) g[a + i * len] = 0;
+      norm2[i] = 0;
+    }
     for (std::size_t first = 0; first < round_pairs_.size(); first += per_round) {
       const JacobiPair* pairs = round_pairs_.data() + first;
       for (std::size_t p = 0; p < per_round; ++p) {

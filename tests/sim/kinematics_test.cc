@@ -105,7 +105,8 @@ TEST(BodyKinematics, RoverWithSlideAndHingeBaseMatchesMujoco) {
 
 TEST(BodyKinematics, EveryJointTypeAndMocapMatchMujoco) {
   // a free body; a body with slide + hinge + ball on one body, off-centre anchors; a mocap
-  // body; a body in the same frame as its inertia (sameframe) and one with an offset site
+  // body; a body in the same frame as its inertia (sameframe) and one with an offset site; a
+  // massless fixed body (its subtree centre is its own frame) with a site nothing moves
   const char* xml = R"(<mujoco>
     <worldbody>
       <body name="free" pos="0.1 0.2 0.3">
@@ -125,6 +126,9 @@ TEST(BodyKinematics, EveryJointTypeAndMocapMatchMujoco) {
       </body>
       <body name="target" mocap="true" pos="1 0 0">
         <geom type="sphere" size="0.05" contype="0" conaffinity="0"/>
+      </body>
+      <body name="empty" pos="0 1 0" quat="0.9 0 0.4 0">
+        <site name="mark" pos="0.1 0 0"/>
       </body>
     </worldbody>
   </mujoco>)";

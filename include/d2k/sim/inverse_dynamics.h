@@ -52,7 +52,8 @@ InverseDynamicsScratch make_inverse_dynamics_scratch(const mjModel* m);
 
 // efforts (nv) = M(qpos) qacc + C(qpos, qvel) qvel + g(qpos), gravity as m->opt (and
 // mjDSBL_GRAVITY) say, with qvel and qacc (nv each) at d's positions: d must hold
-// mj_kinematics and mj_comPos at those positions. Allocates nothing.
+// mj_kinematics and mj_comPos (or body_kinematics and com_positions, kinematics.h: the same
+// doubles) at those positions. Allocates nothing.
 void joint_efforts(const mjModel* m, const InverseDynamicsPlan& plan, const mjData* d, const mjtNum* qvel,
                    const mjtNum* qacc, InverseDynamicsScratch& scratch, mjtNum* efforts);
 

@@ -280,9 +280,11 @@ const SriResult& SriController::still(Eigen::Index n) {
 const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                       const Eigen::Ref<const Eigen::VectorXd>& xdot,
                                       const Eigen::Ref<const Eigen::VectorXd>& q) {
-  // one end effector (6 rows) on a 6-DOF arm, and on any other number of DOFs, get loops of
-  // a size known when compiling
+  // one end effector (6 rows) on a 6-DOF arm, on a redundant 7-DOF one (as common in
+  // synthesis as in industry), and on any other number of DOFs, get loops of a size known when
+  // compiling
   if (J.rows() == 6 && J.cols() == 6) return solve_sized<6, 6>(J, xdot, q);
+  if (J.rows() == 6 && J.cols() == 7) return solve_sized<6, 7>(J, xdot, q);
   if (J.rows() == 6) return solve_sized<6, 0>(J, xdot, q);
   return solve_sized<0, 0>(J, xdot, q);
 }

@@ -13,9 +13,9 @@ namespace {
 
 // The passes below are compiled twice on x86-64, for AVX and for the baseline, and the loader
 // picks the one the CPU has: AVX's three-operand forms save the register copies, about 15 % of
-// the instructions. Both do the same IEEE operations in the same order (without
-// FMA), so both give MuJoCo's doubles. A clone calls the baseline version of any helper it
-// does not inline, hence always_inline on each.
+// the instructions. Both do the same IEEE operations in the same order (without FMA), so both
+// give MuJoCo's doubles. A clone calls the baseline version of any helper it does not inline,
+// hence always_inline on each.
 
 [[gnu::always_inline]] inline bool is_unit_quat(const mjtNum* q) {
   return q[0] == 1 && q[1] == 0 && q[2] == 0 && q[3] == 0;

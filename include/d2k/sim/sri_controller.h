@@ -156,8 +156,8 @@ class SriController {
   Eigen::MatrixXd g_;         // n x k: js_^T w_ (m x k: js_ w_ when n < m), its columns made orthogonal
   Eigen::VectorXd norm2_;     // k: squared norms of the columns of g_
   std::vector<Eigen::Index> order_;  // columns of g_ and w_ by decreasing norm
-  std::vector<JacobiPair> round_pairs_;  // jacobi_rounds(round_k_)
-  Eigen::Index round_k_ = -1;
+  std::vector<JacobiPair> round_pairs_;  // jacobi_rounds(round_k_), made again when k changes
+  Eigen::Index round_k_ = -1;            // the k of round_pairs_ (-1: none yet)
   struct JacobiTurn {
     bool on;        // the pair is rotated
     double cs, sn;  // cosine and sine of its rotation

@@ -16,7 +16,6 @@
 namespace d2k {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // a design failure found while simulating: ends the evaluation with this reason
@@ -42,8 +41,8 @@ Pose body_pose(const mjData* d, int body) {
 
 class Simulation {
  public:
-  Simulation(const Design& d, mjData* data, Trace* trace)
-      : d_(d), t_(*d.task), m_(d.model->get()), data_(data), trace_(trace),
+  Simulation(const Design& d, mjData* data, const WallClock& clock, Trace* trace)
+      : d_(d), t_(*d.task), m_(d.model->get()), data_(data), clock_(clock), trace_(trace),
         sri_(t_.sri, sri_joints(d), t_.costs),
         stuck_(t_.sri.min_rate, std::max(1, static_cast<int>(std::ceil(t_.stuck_time / t_.dt)))),
         pid_(t_.pid), dynamics_scratch_(make_inverse_dynamics_scratch(m_)) {
@@ -87,7 +86,7 @@ class Simulation {
   }
 
   Evaluation run() {
-    start_ = Clock::now();
+    start_ = clock_();
     try {
       guarded([&] {
         if (m_->nkey > 0) mj_resetDataKeyframe(m_, data_, 0);
@@ -200,7 +199,7 @@ class Simulation {
         return false;
       }
       if (phase != Phase::Follow && step >= budget) break;
-      if ((step & 63) == 0 && std::chrono::duration<double>(Clock::now() - start_).count() > t_.max_realtime) {
+      if ((step & 63) == 0 && clock_() - start_ > t_.max_realtime) {
         throw Failure{"maxRealtime exceeded (" + std::to_string(t_.max_realtime) + " s of wall clock)"};
       }
       const bool stuck = command(done);
@@ -582,6 +581,7 @@ class Simulation {
   const Task& t_;
   const mjModel* m_;
   mjData* data_;
+  const WallClock& clock_;
   Trace* trace_;
   Evaluation ev_;
   SriController sri_;
@@ -611,10 +611,14 @@ class Simulation {
   Eigen::Array<double, 1, Eigen::Dynamic> beam_across2_, beam_reach2_;
   Eigen::Array<double, 3, Eigen::Dynamic, Eigen::RowMajor> beam_tip_world_;  // m, world; rows x, y, z
   std::string stop_reason_;
-  Clock::time_point start_;
+  double start_ = 0;  // s on clock_ when the evaluation began
 };
 
 }  // namespace
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 const char* to_string(Evaluation::Status s) { return s == Evaluation::Status::Ok ? "ok" : "failed"; }
 
@@ -635,7 +639,7 @@ Evaluation evaluate(const Design& design, Workspace& ws, Trace* trace) {
     ws.data = design.model->make_data();
     ws.model = design.model;
   }
-  return Simulation(design, ws.data.get(), trace).run();
+  return Simulation(design, ws.data.get(), ws.wall_clock, trace).run();
 }
 
 }  // namespace d2k

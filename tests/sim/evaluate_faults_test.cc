@@ -206,10 +206,13 @@ TEST(EvaluateFaults, WallClockLimitFailsTheEvaluation) {
   Task task = test::bundled_task("arm_path");
   task.max_realtime = 0.001;
   Workspace ws;
+  double now = 0;
+  ws.wall_clock = [&now] { return now += 0.0003; };  // 0.3 ms a look, every 64 steps: over at step 192
   const Evaluation e = evaluate(test::prepare(task, test::bundled_robot("arm_path")), ws);
   expect_failed(e);
   EXPECT_EQ(e.reason, "maxRealtime exceeded (0.001000 s of wall clock)");
-  EXPECT_LT(e.steps, 815);
+  EXPECT_EQ(e.steps, 192);
+  ws.wall_clock = steady_seconds;
   expect_workspace_still_works(ws);
 }
 

@@ -3,6 +3,7 @@
 // simulation with a joint-level pidController driving the actuators. One Workspace per thread.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "d2k/mjcf/compiled_model.h"
@@ -12,10 +13,15 @@
 
 namespace d2k {
 
+// seconds on a monotonic clock; maxRealtime is measured with it
+using WallClock = std::function<double()>;
+double steady_seconds();
+
 // what one thread reuses across evaluations: the mjData for the current model
 struct Workspace {
   std::shared_ptr<const CompiledModel> model;  // the model data was made for
   MjDataPtr data;
+  WallClock wall_clock = steady_seconds;  // injectable, so that tests of maxRealtime cannot race
 };
 
 // simulates the design; never throws for anything the design does (NaN, instability, MuJoCo

@@ -37,8 +37,17 @@ std::vector<std::size_t> pareto_set(const std::vector<double>& points, std::size
 std::vector<std::size_t> feasibly_optimal_set(const std::vector<double>& points, std::size_t dims,
                                               const std::vector<char>& feasible) {
   const bool any = std::any_of(feasible.begin(), feasible.end(), [](char f) { return f != 0; });
-  if (any) return pareto_set(points, dims, feasible);
-  return pareto_set(points, dims);
+  const std::vector<std::size_t> set = any ? pareto_set(points, dims, feasible) : pareto_set(points, dims);
+  // of equal points only the first: copies of one score are not all spared from deletion
+  std::vector<std::size_t> distinct;
+  for (std::size_t i : set) {
+    const double* p = points.data() + i * dims;
+    const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](std::size_t j) {
+      return std::equal(p, p + dims, points.data() + j * dims);
+    });
+    if (!seen) distinct.push_back(i);
+  }
+  return distinct;
 }
 
 }  // namespace d2k

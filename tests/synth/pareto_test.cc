@@ -51,8 +51,9 @@ TEST(Pareto, ThreeDimensionalSet) {
   EXPECT_EQ(pareto_set(points, 3), (Indices{2, 3, 5, 6}));
   // feasible points only
   EXPECT_EQ(feasibly_optimal_set(points, 3, {1, 1, 0, 0, 1, 0, 0}), (Indices{0, 1, 4}));
-  // none feasible: over all
-  EXPECT_EQ(feasibly_optimal_set(points, 3, {0, 0, 0, 0, 0, 0, 0}), (Indices{2, 3, 5, 6}));
+  // none feasible: over all, and of the equal points 5 and 6 only the first
+  EXPECT_EQ(feasibly_optimal_set(points, 3, {0, 0, 0, 0, 0, 0, 0}), (Indices{2, 3, 5}));
+  EXPECT_EQ(feasibly_optimal_set(points, 3, {0, 0, 0, 0, 0, 1, 1}), (Indices{5}));
   // one feasible point is the whole set, however poor
   EXPECT_EQ(feasibly_optimal_set(points, 3, {0, 0, 0, 0, 1, 0, 0}), (Indices{4}));
 }

@@ -19,7 +19,8 @@ std::vector<std::size_t> pareto_set(const std::vector<double>& points, std::size
                                     const std::vector<char>& candidates = {});
 
 // the feasibly-optimal set: the Pareto set over the feasible points, or over all points when
-// none is feasible. feasible holds one flag per point.
+// none is feasible, with one point (the first) of each group of equal points. feasible holds
+// one flag per point.
 std::vector<std::size_t> feasibly_optimal_set(const std::vector<double>& points, std::size_t dims,
                                               const std::vector<char>& feasible);
 

@@ -208,6 +208,16 @@ void read_metrics(const PFile& p, PmSettings& s) {
   }
 }
 
+void read_parent_selection(const PFile& p, PmSettings& s) {
+  const std::string mode = p.get_string(kGlobal, "parentSelection", "roulette");
+  if (mode == "tournament") s.parent_selection = ParentSelection::Tournament;
+  else if (mode != "roulette")
+    bad_value(p, kGlobal, "parentSelection",
+              "expected `roulette` or `tournament` for `parentSelection`, found " + quoted(mode));
+  s.tournament_size = int_in(p, kGlobal, "tournamentSize", 2, 1, 100000);
+  s.share_topologies = p.get_flag(kGlobal, "shareTopologies", false);
+}
+
 void read_filters(const PFile& p, PmSettings& s) {
   const int count = int_in(p, kGlobal, "numFilters", 0, 0);
   require_contexts(p, "filter", count, "numFilters");
@@ -232,6 +242,7 @@ PmSettings read_pm_settings(const PFile& p) {
   read_logging(p, s);
   read_operators(p, s.operators);
   read_metrics(p, s);
+  read_parent_selection(p, s);
   read_filters(p, s);
   return s;
 }

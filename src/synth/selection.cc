@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "d2k/synth/pareto.h"
 
@@ -90,6 +91,34 @@ std::vector<double> relative_fitness(const std::vector<double>& log_fitness) {
   std::vector<double> out(log_fitness.size(), 0.0);
   if (top == kMinusInfinity) return out;
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::exp(log_fitness[i] - top);
+  return out;
+}
+
+namespace {
+
+std::vector<double> niche_counts(const std::vector<std::uint64_t>& niche) {
+  std::unordered_map<std::uint64_t, int> count;
+  for (std::uint64_t k : niche) ++count[k];
+  std::vector<double> out(niche.size());
+  for (std::size_t i = 0; i < niche.size(); ++i) out[i] = count[niche[i]];
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> shared_fitness(const std::vector<double>& fitness, const std::vector<std::uint64_t>& niche) {
+  assert(fitness.size() == niche.size());
+  const std::vector<double> count = niche_counts(niche);
+  std::vector<double> out(fitness.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = fitness[i] / count[i];
+  return out;
+}
+
+std::vector<double> shared_log_fitness(const std::vector<double>& log_fitness, const std::vector<std::uint64_t>& niche) {
+  assert(log_fitness.size() == niche.size());
+  const std::vector<double> count = niche_counts(niche);
+  std::vector<double> out(log_fitness.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = log_fitness[i] - std::log(count[i]);
   return out;
 }
 

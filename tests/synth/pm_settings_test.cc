@@ -54,6 +54,10 @@ TEST(PmSettings, AMinimalFileGivesTheTutorialDefaults) {
   EXPECT_FALSE(s.log_all_optimal_sets);
   EXPECT_EQ(s.optimal_log_interval, 100);
   EXPECT_EQ(s.log_interval, -1);
+  // parent selection: Darwin2K's roulette unless parentSelection says otherwise
+  EXPECT_EQ(s.parent_selection, ParentSelection::Roulette);
+  EXPECT_EQ(s.tournament_size, 2);
+  EXPECT_FALSE(s.share_topologies);
   // genetic operators
   const OperatorSettings& o = s.operators;
   EXPECT_TRUE(o.subgraph_fixing);
@@ -238,7 +242,7 @@ TEST(PmSettings, EveryBadSampleGivesItsMessage) {
     EXPECT_EQ(error_of([&] { read_pm_settings(PFile::read(path)); }), expected);
     ++checked;
   }
-  EXPECT_EQ(checked, 51u);
+  EXPECT_EQ(checked, 53u);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ using Indices = std::vector<std::size_t>;
 struct TestRng {
   explicit TestRng(std::uint64_t seed) : gen(seed) {}
   double uniform01() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
+  std::uint64_t uniform_int(std::uint64_t n) { return gen() % n; }
   std::mt19937_64 gen;
 };
 
@@ -232,6 +233,35 @@ TEST(Selection, DecimationIsDeterministic) {
   for (std::size_t i = 0; i < fitness.size(); ++i) fitness[i] = 1.0 / (1 + i % 17);
   TestRng a(5), b(5);
   EXPECT_EQ(decimate(fitness, {3, 40}, 30, a), decimate(fitness, {3, 40}, 30, b));
+}
+
+// binary tournament: the better of two uniform draws, so the best of n designs wins with
+// probability 1 - ((n-1)/n)^2 and the worst only when drawn twice, 1/n^2
+TEST(Selection, TournamentPicksTheFitterOfItsDraws) {
+  const std::vector<double> log_f = {-3, 0, -1, -kInf};
+  TestRng rng(5);
+  std::vector<int> wins(4, 0);
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) ++wins[tournament(log_f, 2, rng)];
+  EXPECT_NEAR(wins[1] / double(n), 1 - 9.0 / 16, 0.01);
+  EXPECT_NEAR(wins[3] / double(n), 1.0 / 16, 0.01);
+  // size 1 is a uniform draw, a large tournament nearly always the best
+  std::fill(wins.begin(), wins.end(), 0);
+  for (int i = 0; i < n; ++i) ++wins[tournament(log_f, 1, rng)];
+  for (int w : wins) EXPECT_NEAR(w / double(n), 0.25, 0.01);
+  int best = 0;
+  for (int i = 0; i < 1000; ++i) best += tournament(log_f, 30, rng) == 1;
+  EXPECT_GE(best, 999);
+}
+
+TEST(Selection, SharingDividesFitnessByTheNicheSize) {
+  const std::vector<std::uint64_t> niche = {7, 7, 7, 9};
+  EXPECT_EQ(shared_fitness({3, 6, 0, 2}, niche), (std::vector<double>{1, 2, 0, 2}));
+  const std::vector<double> shared = shared_log_fitness({0, 1, -kInf, 0.5}, niche);
+  EXPECT_DOUBLE_EQ(shared[0], -std::log(3.0));
+  EXPECT_DOUBLE_EQ(shared[1], 1 - std::log(3.0));
+  EXPECT_EQ(shared[2], -kInf);
+  EXPECT_DOUBLE_EQ(shared[3], 0.5);
 }
 
 }  // namespace

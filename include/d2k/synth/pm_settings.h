@@ -15,6 +15,12 @@ namespace d2k {
 constexpr int kMaxPopulationSize = 100000;  // popSize, initPopSize: the initial population is held whole (about 4 KB a design)
 
 // rates of the genetic operators (probabilities per new design) and their switches
+// how parents are drawn (pm `parentSelection`, a d2k addition, docs/selection.md)
+enum class ParentSelection {
+  Roulette,    // fitness-proportionate, Darwin2K's
+  Tournament,  // the fittest of tournamentSize designs drawn uniformly
+};
+
 struct OperatorSettings {
   double cp_xover_rate = 0.1;       // cpXoverRate, commonality-preserving crossover
   double xover_rate = 0.7;          // xoverRate, subgraph crossover
@@ -78,6 +84,9 @@ struct PmSettings {
   // metrics and selection
   SelectionMode selection_mode = SelectionMode::Req;  // selectionMode
   int req_start_group = 0;                            // reqStartGroup
+  ParentSelection parent_selection = ParentSelection::Roulette;  // parentSelection (d2k)
+  int tournament_size = 2;                            // tournamentSize (d2k), designs per tournament
+  bool share_topologies = false;                      // shareTopologies (d2k)
   std::vector<MetricSpec> metrics;                    // #metric0 .. #metric<numMetrics-1>
   std::vector<FilterSpec> filters;                    // #filter0 .. #filter<numFilters-1>
 };

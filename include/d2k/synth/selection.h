@@ -6,6 +6,8 @@
 // Random draws come from any R with `double uniform01()` returning [0, 1) (d2k::Rng).
 #pragma once
 
+#include <cstdint>
+
 #include <algorithm>
 #include <cstddef>
 #include <optional>
@@ -75,6 +77,24 @@ template <class R>
 std::size_t select_parent(const std::vector<double>& fitness, R& rng) {
   return roulette(fitness, rng.uniform01());
 }
+
+// the fittest (largest ln fitness) of `size` designs drawn uniformly with replacement; the
+// first drawn wins a tie. @pre log_fitness non-empty, size >= 1
+template <class R>
+std::size_t tournament(const std::vector<double>& log_fitness, int size, R& rng) {
+  std::size_t best = rng.uniform_int(log_fitness.size());
+  for (int k = 1; k < size; ++k) {
+    const std::size_t i = rng.uniform_int(log_fitness.size());
+    if (log_fitness[i] > log_fitness[best]) best = i;
+  }
+  return best;
+}
+
+// fitness sharing by niche: each design's fitness divided by the number of designs in its
+// niche (niche[i], e.g. a hash of the module types), so that no one topology takes over the
+// parents. For ln fitness, ln of the count is subtracted instead.
+std::vector<double> shared_fitness(const std::vector<double>& fitness, const std::vector<std::uint64_t>& niche);
+std::vector<double> shared_log_fitness(const std::vector<double>& log_fitness, const std::vector<std::uint64_t>& niche);
 
 // deletion weights, proportional to 1 / fitness: f_min / f_i for designs outside optimal
 // (f_min their smallest fitness; designs of fitness 0 then share all the weight) and 0 for

@@ -1,0 +1,17 @@
+// expect: <file>:10:26: expected `roulette` or `tournament` for `parentSelection`, found `rank`
+int readPopulation = 0;
+int numTaskParams = 0;
+char evalType[] = "pathEvaluator";
+char evalParamFile[] = "eval.p";
+char componentDBFilename[] = "/opt/d2k/components/d2k.db";
+char moduleDBFilename[] = "modules/moduleDB";
+char kernelFilename[] = "kernel.l";
+int numMetrics = 1;
+char parentSelection[] = "rank";
+
+#metric0
+char name[] = "pathCompletionMetric";
+double min = 0;
+double max = 1;
+double afdi = 0.1;
+int priority = 0;

@@ -9,6 +9,7 @@
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/pfile.h"
 #include "d2k/sim/evaluate.h"
+#include "d2k/sim/evaluation_json.h"
 #include "d2k/sim/task.h"
 #include "options.h"
 #include "robot_input.h"
@@ -25,24 +26,6 @@ double number_option(const Options& o, const std::string& name, double fallback)
   } catch (const std::exception&) {
   }
   throw UsageError("expected a non-negative number for " + name + ", found " + o.get(name));
-}
-
-nlohmann::json metrics_json(const Evaluation& e) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& info : metric_infos()) {
-    const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
-    nlohmann::json m = {{"unit", info.unit}};
-    if (!e.ok()) {
-      m["value"] = nullptr;
-    } else if (info.per_step) {
-      for (MetricMode mode : {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms, MetricMode::Integral})
-        m[to_string(mode)] = s.collapse(mode);
-    } else {
-      m["value"] = s.collapse(MetricMode::None);
-    }
-    out[info.name] = m;
-  }
-  return out;
 }
 
 void print_text(const Evaluation& e) {
@@ -83,8 +66,7 @@ int run_eval(const Args& args) {
   const bool want_trace = o.values.count("--record") || o.values.count("--compare");
   const Evaluation e = evaluate(design, ws, want_trace ? &trace : nullptr);
   if (o.has("--json")) {
-    nlohmann::json j = {{"status", to_string(e.status)}, {"reason", e.reason},   {"completed", e.completed},
-                        {"sim_time", e.sim_time},        {"steps", e.steps},     {"metrics", metrics_json(e)}};
+    const nlohmann::json j = evaluation_json(e);
     std::cout << j.dump(2) << "\n";
   } else {
     print_text(e);

@@ -15,16 +15,20 @@ namespace d2k::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"synth", "synthesize robots for a task: the population manager (default: the bundled arm task)",
-       "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget EVALUATIONS] [--quiet]\n"
+       "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget N] [--search ga|random] [--quiet]\n"
        "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
-       "  files whatever the thread count. Writes DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv,\n"
-       "  DIR/pm.p (a copy of PM.p) and the feasibly-optimal designs as .l and MJCF in DIR/optimal/\n"
-       "  (default DIR: out). `d2k report DIR` makes a page of the run.\n"
+       "  files whatever the thread count. Writes DIR/summary.json (the verdict, the feasibly-optimal\n"
+       "  designs and their metrics), DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv, DIR/pm.p (a copy\n"
+       "  of PM.p) and the feasibly-optimal designs as .l and MJCF in DIR/optimal/ (default DIR: out).\n"
+       "  --budget N: the run stops after exactly N evaluations (or earlier, when the pm's own stop\n"
+       "  rules end it), in place of the p-file's debugLimit, above or below it.\n"
+       "  --search random: the baseline; every new design drawn from the kernels (same filters,\n"
+       "  budget, logs and summary), to compare the GA against.\n"
        "  After every batch DIR/checkpoint.json holds the run's state: --resume continues a run that\n"
        "  was killed, losing only the designs in flight, and ends with the files the whole run gives.\n"
-       "  Without PM.p it runs tasks/arm_path/pm.p, which finishes in about a minute on two cores.\n",
+       "  Without PM.p it runs tasks/arm_path/pm.p. `d2k report DIR` makes a page of the run.\n",
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",
        "usage: d2k report RUN_DIR [-o REPORT.html] [--pm PM.p] [--components DB] [--pairs N] [--no-render]\n"

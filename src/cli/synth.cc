@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "d2k/synth/run_summary.h"
 #include "d2k/synth/synthesizer.h"
 #include "options.h"
 
@@ -24,11 +25,12 @@ long long integer_option(const Options& o, const std::string& name, long long fa
 }  // namespace
 
 int run_synth(const Args& args) {
-  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget"}, {"--quiet", "--resume"});
+  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget", "--search"}, {"--quiet", "--resume"});
   if (o.positional.size() > 1) throw UsageError("expected at most one pm p-file");
   const bool resume = o.has("--resume");
-  if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget"))) {
-    throw UsageError("--resume continues the run in --out with its own pm file, seed and budget: give only --out, --threads, --quiet");
+  if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget") ||
+                 o.values.count("--search"))) {
+    throw UsageError("--resume continues the run in --out with its own pm file, seed, budget and search: give only --out, --threads, --quiet");
   }
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
@@ -37,24 +39,29 @@ int run_synth(const Args& args) {
   so.out_dir = o.get("--out", "out");
   if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1));
   so.progress = !o.has("--quiet");
+  const std::string search = o.get("--search", "ga");
+  if (search != "ga" && search != "random") throw UsageError("expected --search ga or --search random, found " + search);
+  so.random_search = search == "random";
   if (o.positional.empty() && !resume) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
   const SynthSummary s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);
   if (so.progress && isatty(2)) std::fprintf(stderr, "\n");
   std::printf("stopped: %s\n", s.stop.c_str());
-  std::printf("%lld evaluations in %.1f s (%.0f/s on %s threads; evaluation %.0f%% of thread time)\n",
+  std::printf("%lld evaluations in %.1f s (%.0f/s on %d threads; evaluation %.0f%% of thread time)\n",
               static_cast<long long>(s.evaluations), s.seconds, s.seconds > 0 ? s.evaluations / s.seconds : 0.0,
-              so.threads > 0 ? std::to_string(so.threads).c_str() : "all",
-              s.seconds > 0 ? 100.0 * s.evaluation_seconds / (s.seconds * std::max(1, so.threads)) : 0.0);
-  std::printf("requirement group %d; feasibly-optimal set of %zu (%s)\n", s.group, s.optimal.size(),
-              s.feasible ? "feasible" : "none feasible yet");
-  for (size_t i : s.optimal) {
-    const Individual& ind = s.population[i];
-    std::printf("  design%llu:", static_cast<unsigned long long>(ind.birth));
-    for (double v : ind.raw) std::printf(" %.4g", v);
-    std::printf("%s%s\n", ind.reason.empty() ? "" : "  - ", ind.reason.c_str());
+              s.threads,
+              s.seconds > 0 ? 100.0 * s.evaluation_seconds / (s.seconds * std::max(1, s.threads)) : 0.0);
+  std::printf("requirement group %d (of 0..%d); feasibly-optimal set of %zu\n", s.group, s.last_group, s.optimal.size());
+  std::printf("%s\n", run_verdict(s).c_str());
+  std::printf("%s", optimal_table(s).c_str());
+  std::printf("wrote %s/summary.json, pop.l, optimal.l, evaluations.csv and %zu files in %s/optimal/\n",
+              so.out_dir.c_str(), s.exported.size(), so.out_dir.c_str());
+  if (!s.designs.empty()) {
+    const ExportedDesign& first = s.designs.front();
+    const std::string cfg = so.out_dir + "/" + first.file;
+    std::printf("next: d2k eval %s %s\n      d2k report %s\n      d2k view %s --task %s -o %s/view\n",
+                s.eval_file.c_str(), cfg.c_str(), so.out_dir.c_str(), cfg.c_str(), s.eval_file.c_str(),
+                so.out_dir.c_str());
   }
-  std::printf("wrote %s/pop.l, %s/optimal.l, %s/evaluations.csv and %zu files in %s/optimal/\n", so.out_dir.c_str(),
-              so.out_dir.c_str(), so.out_dir.c_str(), s.exported.size(), so.out_dir.c_str());
   return kOk;
 }
 

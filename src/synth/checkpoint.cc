@@ -132,6 +132,7 @@ std::string checkpoint_text(const Checkpoint& c) {
             {"elapsedSeconds", c.elapsed_seconds},
             {"evaluationSeconds", c.evaluation_seconds},
             {"stop", c.stop},
+            {"firstFeasibleAll", c.first_feasible_all ? json(*c.first_feasible_all) : json(nullptr)},
             {"population", individuals_json(c.population)},
             {"pending", individuals_json(c.pending)}};
   return j.dump(1) + "\n";
@@ -179,6 +180,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& file) {
   c.elapsed_seconds = r.get<double>(j, "elapsedSeconds", "a number");
   c.evaluation_seconds = r.get<double>(j, "evaluationSeconds", "a number");
   c.stop = r.get<std::string>(j, "stop", "a string");
+  if (!r.at(j, "firstFeasibleAll").is_null()) c.first_feasible_all = r.count(j, "firstFeasibleAll", 0);
   c.population = r.individuals(j, "population");
   c.pending = r.individuals(j, "pending");
   return c;

@@ -63,6 +63,29 @@ constexpr NamedComparison kComparisons[] = {
     {">=", Comparison::Ge}, {">", Comparison::Gt},  {"NOP", Comparison::Nop},
 };
 
+}  // namespace
+
+const char* to_string(Comparison op) {
+  for (const NamedComparison& c : kComparisons)
+    if (c.op == op) return c.text;
+  return "NOP";
+}
+
+double requirement_margin(const MetricSpec& m, double raw) {
+  switch (m.op) {
+    case Comparison::Ge:
+    case Comparison::Gt: return raw - m.thresh;
+    case Comparison::Le:
+    case Comparison::Lt: return m.thresh - raw;
+    case Comparison::Eq: return -std::abs(raw - m.thresh);
+    case Comparison::Ne: return std::abs(raw - m.thresh);
+    case Comparison::Nop: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
 Comparison read_op(const PFile& p, const std::string& ctx) {
   const std::string text = p.get_string(ctx, "op", "NOP");
   std::string list;

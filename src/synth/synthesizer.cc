@@ -31,6 +31,7 @@
 #include "d2k/synth/pm_settings.h"
 #include "d2k/synth/requirement_tracker.h"
 #include "d2k/synth/rng.h"
+#include "d2k/synth/run_summary.h"
 #include "d2k/synth/selection.h"
 
 namespace d2k {
@@ -78,6 +79,8 @@ class Synthesizer {
                        "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
     }
     filters_ = make_cfg_filters(s_.filters, pfile_);
+    const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
+    all_groups_.emplace(s_.metrics, s_.selection_mode, *std::max_element(groups.begin(), groups.end()));
     PFile task_file = PFile::read(s_.eval_param_file);
     task_ = read_task(task_file);
     for (const auto& w : task_file.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
@@ -94,7 +97,7 @@ class Synthesizer {
       kernels_.push_back(e);
     }
     for (const auto& m : s_.metrics) metric_ids_.push_back(find_metric(m.name)->id);
-    if (opt_.budget && (s_.debug_limit <= 0 || *opt_.budget < s_.debug_limit)) s_.debug_limit = *opt_.budget;
+    apply_budget();
     threads_ = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
     workspaces_.resize(threads_);
     fs::create_directories(opt_.out_dir);
@@ -134,6 +137,14 @@ class Synthesizer {
   }
 
  private:
+  // --budget stands for debugLimit, and for maxIndividuals where that counts every evaluation
+  void apply_budget() {
+    if (!opt_.budget) return;
+    s_.debug_limit = *opt_.budget;
+    const bool counts_all = s_.selection_mode != SelectionMode::Req || s_.stop_at_max;
+    if (counts_all) s_.max_individuals = std::max(s_.max_individuals, *opt_.budget);
+  }
+
   static std::vector<Configuration> read_population_or_configuration(const std::string& path) {
     std::vector<Configuration> out;
     try {
@@ -144,16 +155,36 @@ class Synthesizer {
     return out;
   }
 
-  bool acceptable(const Configuration& c, const std::vector<Individual>& batch) const {
-    if (!is_valid_design(c)) return false;
+  // whether a new design may be evaluated; counts the outcome in the current group's statistics
+  bool acceptable(const Configuration& c, const std::vector<Individual>& batch) {
+    GroupCounts& n = group_counts();
+    ++n.made;
+    if (!is_valid_design(c)) return ++n.invalid, false;
     for (const auto& f : filters_)
-      if (!f->acceptable(c)) return false;
+      if (!f->acceptable(c)) return ++n.filtered[f->name()], false;
     if (s_.prevent_duplicates) {
-      if (hashes_.count(c)) return false;
+      if (hashes_.count(c)) return ++n.duplicate, false;
       for (const auto& b : batch)
-        if (b.config == c) return false;
+        if (b.config == c) return ++n.duplicate, false;
     }
     return true;
+  }
+
+  // evaluated designs are counted in the group they were scored in
+  void count_outcome(const Individual& ind, bool feasible_all) {
+    GroupCounts& n = group_counts();
+    ++n.evaluated;
+    n.feasible += feasible_all;
+    if (ind.failed) ++n.failed;
+    else if (ind.reason.empty()) ++n.completed;
+    else if (ind.reason.rfind("stuck", 0) == 0) ++n.stuck;
+    else if (ind.reason.rfind("simTimeout", 0) == 0) ++n.timeout;
+  }
+
+  GroupCounts& group_counts() {
+    const size_t g = static_cast<size_t>(tracker_ ? tracker_->group() : 0);
+    if (counts_.size() <= g) counts_.resize(g + 1);
+    return counts_[g];
   }
 
   void rebuild_hashes() {
@@ -219,6 +250,7 @@ class Synthesizer {
       if (batch.empty()) break;
       evaluate_batch(batch);
       for (auto& ind : batch) {
+        if (stop_) break;  // the budget ends the run mid-batch: the rest is not counted
         observe(ind);
         hashes_.insert(ind.config);
         pop_.push_back(std::move(ind));
@@ -242,8 +274,7 @@ class Synthesizer {
   // one batch of the steady-state loop: kBatchSize children bred, evaluated, inserted
   void steady_batch() {
     std::vector<Individual> batch;
-    const auto scores = score_population(tracker_->scoring(), raws());
-    const std::vector<double> fitness = relative_fitness(scores.log_fitness);
+    const ParentDraw draw = parent_draw();
     for (int k = 0; k < kBatchSize; ++k) {
       const std::uint64_t birth = next_birth_++;
       Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
@@ -254,7 +285,7 @@ class Synthesizer {
           if (acceptable(c, batch)) child = std::move(c);
           continue;
         }
-        const size_t a = select_parent(fitness, rng), b = select_parent(fitness, rng);
+        const size_t a = draw(rng), b = draw(rng);
         Configuration c = reproduce(pop_[a].config, pop_[b].config, s_.operators, modules_, rng,
                                     adaptive_mutation_scale(s_.operators, birth, s_.pop_size));
         if (acceptable(c, batch)) child = std::move(c);
@@ -274,13 +305,55 @@ class Synthesizer {
     save_checkpoint();
   }
 
+  // how this batch's parents are drawn, from the population's scores (parentSelection,
+  // shareTopologies)
+  struct ParentDraw {
+    const PmSettings& s;
+    std::vector<double> weights;  // roulette: fitness; tournament: ln fitness
+    size_t operator()(Rng& rng) const {
+      return s.parent_selection == ParentSelection::Tournament ? tournament(weights, s.tournament_size, rng)
+                                                               : select_parent(weights, rng);
+    }
+  };
+
+  // ln fitness as selection and deletion see it: shared among a topology's designs with
+  // shareTopologies
+  std::vector<double> selection_log_fitness(const PopulationScores& scores) const {
+    if (!s_.share_topologies) return scores.log_fitness;
+    std::vector<std::uint64_t> niche;
+    for (const auto& p : pop_) niche.push_back(topology_key(p.config));
+    return shared_log_fitness(scores.log_fitness, niche);
+  }
+
+  ParentDraw parent_draw() const {
+    std::vector<double> log_f = selection_log_fitness(score_population(tracker_->scoring(), raws()));
+    if (s_.parent_selection == ParentSelection::Tournament) return {s_, std::move(log_f)};
+    return {s_, relative_fitness(log_f)};
+  }
+
+  // the module types in list order: designs that differ in parameters only share it
+  static std::uint64_t topology_key(const Configuration& c) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const auto& m : c.modules) {
+      for (unsigned char ch : m.type) h = (h ^ ch) * 1099511628211ull;
+      h = (h ^ 0xff) * 1099511628211ull;
+    }
+    return h;
+  }
+
   SynthSummary finish() {
     write_population("pop.l", pop_);
     write_optimal("optimal.l");
     phase_ = RunPhase::Finished;
     save_checkpoint();
     SynthSummary sum = summary(*stop_);
-    sum.exported = export_optimal();
+    sum.designs = export_optimal(sum);
+    for (const ExportedDesign& d : sum.designs) {
+      if (!d.mjcf.empty()) sum.exported.push_back((fs::path(opt_.out_dir) / d.mjcf).string());
+      sum.exported.push_back((fs::path(opt_.out_dir) / d.file).string());
+      sum.feasible = sum.feasible || d.feasible;
+    }
+    write_file_atomically((fs::path(opt_.out_dir) / "summary.json").string(), summary_json(sum));
     return sum;
   }
 
@@ -318,6 +391,7 @@ class Synthesizer {
     c.elapsed_seconds = elapsed();
     c.evaluation_seconds = eval_seconds_;
     c.stop = stop_.value_or("");
+    c.first_feasible_all = first_feasible_all_;
     write_file_atomically((fs::path(opt_.out_dir) / "checkpoint.json").string(), checkpoint_text(c));
   }
 
@@ -343,6 +417,7 @@ class Synthesizer {
     elapsed_before_ = c.elapsed_seconds;
     eval_seconds_ = c.evaluation_seconds;
     if (c.phase == RunPhase::Finished) stop_ = c.stop;
+    first_feasible_all_ = c.first_feasible_all;
     rebuild_hashes();
     // the header and the rows the checkpoint counts; rows of the batch in flight go
     const std::string text = read_text_file(log_path());
@@ -390,6 +465,9 @@ class Synthesizer {
 
   // counts an evaluation with the requirement tracker and logs it
   TrackerEvent observe(const Individual& ind) {
+    const bool feasible_all = all_groups_->feasible(ind.raw);
+    if (!first_feasible_all_ && feasible_all) first_feasible_all_ = evaluations_;
+    count_outcome(ind, feasible_all);
     const TrackerEvent ev = tracker_->observe(evaluations_, ind.raw);
     const bool feasible = tracker_->scoring().feasible(ind.raw);
     log_ += std::to_string(evaluations_) + "," + std::to_string(ind.birth) + "," + std::to_string(tracker_->group()) + "," +
@@ -434,7 +512,7 @@ class Synthesizer {
     Rng rng = Rng::derive(opt_.seed, birth + kDeleteStream);
     const auto scores = score_population(tracker_->scoring(), raws());
     const auto optimal = feasibly_optimal_set(scores);
-    if (auto victim = select_for_deletion(relative_fitness(scores.log_fitness), optimal, s_.pop_size, rng)) {
+    if (auto victim = select_for_deletion(relative_fitness(selection_log_fitness(scores)), optimal, s_.pop_size, rng)) {
       hashes_.erase(pop_[*victim].config);
       pop_.erase(pop_.begin() + static_cast<long>(*victim));
     }
@@ -540,32 +618,45 @@ class Synthesizer {
     const bool tty = isatty(2);
     if (!tty && secs < next_report_) return;
     next_report_ = secs + 10;
-    std::fprintf(stderr, tty ? "\r%lld/%lld evals  %.0f/s  group %d%s  optimal %zu%s  eta %.0fs   "
-                             : "%lld/%lld evals  %.0f/s  group %d%s  optimal %zu%s  eta %.0fs\n",
-                 static_cast<long long>(evaluations_), static_cast<long long>(budget), rate, tracker_->group(),
-                 feasible ? " (feasible)" : "", opt.size(), best.c_str(), eta);
+    const std::string group = "group " + std::to_string(tracker_->group()) + "/" + std::to_string(all_groups_->group()) +
+                              (feasible ? " (feasible for groups 0.." + std::to_string(tracker_->group()) + ")" : "") +
+                              (first_feasible_all_ ? ", feasible for all" : "");
+    std::fprintf(stderr, tty ? "\r%lld/%lld evals  %.0f/s  %s  optimal %zu%s  eta %.0fs   "
+                             : "%lld/%lld evals  %.0f/s  %s  optimal %zu%s  eta %.0fs\n",
+                 static_cast<long long>(evaluations_), static_cast<long long>(budget), rate, group.c_str(),
+                 opt.size(), best.c_str(), eta);
     std::fflush(stderr);
   }
 
-  std::vector<std::string> export_optimal() const {
-    std::vector<std::string> files;
+  // each optimal design as .l and MJCF, evaluated once more for every metric (deterministic:
+  // the values the run saw)
+  std::vector<ExportedDesign> export_optimal(const SynthSummary& sum) {
+    std::vector<ExportedDesign> out;
     const fs::path dir = fs::path(opt_.out_dir) / "optimal";
     fs::create_directories(dir);
-    for (const auto& ind : optimal_set()) {
-      const std::string base = (dir / ("design" + std::to_string(ind.birth))).string();
-      write_file_atomically(base + ".l", write_configuration(ind.config));
+    for (size_t member : sum.optimal) {
+      const Individual& ind = pop_[member];
+      ExportedDesign e;
+      e.member = member;
+      e.feasible = all_groups_->feasible(ind.raw);
+      const std::string base = "optimal/design" + std::to_string(ind.birth);
+      e.file = base + ".l";
+      write_file_atomically((fs::path(opt_.out_dir) / e.file).string(), write_configuration(ind.config));
       try {
         const Design d = prepare_design(task_, ind.config, db_, nullptr);
         if (d.model) {
-          write_file_atomically(base + ".xml", d.mjcf);
-          files.push_back(base + ".xml");
+          e.mjcf = base + ".xml";
+          write_file_atomically((fs::path(opt_.out_dir) / e.mjcf).string(), d.mjcf);
         }
-      } catch (const std::exception&) {
+        e.evaluation = evaluate(d, workspaces_[0]);
+      } catch (const std::exception& ex) {
         // a design that cannot be built keeps its .l only
+        e.evaluation.status = Evaluation::Status::Failed;
+        e.evaluation.reason = ex.what();
       }
-      files.push_back(base + ".l");
+      out.push_back(std::move(e));
     }
-    return files;
+    return out;
   }
 
   SynthSummary summary(const std::string& why) const {
@@ -573,9 +664,19 @@ class Synthesizer {
     sum.population = pop_;
     const auto scores = score_population(tracker_->scoring(), raws());
     sum.optimal = feasibly_optimal_set(scores);
-    for (size_t i : sum.optimal) sum.feasible = sum.feasible || scores.feasible[i];
+    for (size_t i : sum.optimal) sum.group_feasible = sum.group_feasible || scores.feasible[i];
     sum.evaluations = evaluations_;
     sum.group = tracker_->group();
+    sum.last_group = all_groups_->group();
+    sum.first_feasible = first_feasible_all_;
+    sum.metrics = s_.metrics;
+    sum.selection_mode = s_.selection_mode;
+    sum.seed = opt_.seed;
+    sum.random_search = opt_.random_search;
+    sum.out_dir = opt_.out_dir;
+    sum.eval_file = s_.eval_param_file;
+    sum.groups = counts_;
+    sum.threads = threads_;
     sum.stop = why;
     sum.seconds = elapsed();
     sum.evaluation_seconds = eval_seconds_;
@@ -599,6 +700,9 @@ class Synthesizer {
   // meshes is about half a megabyte: a small cache keeps the run's memory flat
   ModelCache cache_{64};
   RequirementTracker* tracker_ = nullptr;
+  std::optional<GroupScoring> all_groups_;  // the last group's: every requirement
+  std::optional<std::int64_t> first_feasible_all_;  // first evaluation meeting all of them
+  std::vector<GroupCounts> counts_;  // per requirement group, of this session (not resumed)
   std::optional<Checkpoint> resume_;
   RunPhase phase_ = RunPhase::Initial;
   std::vector<Individual> pop_, pending_;

@@ -2,7 +2,8 @@
 // 60,000 (tools/bench_long_run.sh times it and samples its memory). Otherwise as pm.p: evolve a
 // fixed-base arm that traces the path of eval.p, then make it able to do so with its own
 // motors, then light. Requirement Prioritization: the groups are
-// completion (priority 0), actuator saturation (1), mass (2).
+// completion with no collision and no joint-limit violation (priority 0), actuator
+// saturation (1), mass (2).
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";
@@ -19,7 +20,7 @@ int minLimit = 2000;
 int stopAtMax = 1;        // the whole 60,000, whatever the requirement groups do
 
 int numFilters = 2;
-int numMetrics = 3;
+int numMetrics = 5;
 enum selectionMode = req;
 
 #filter0
@@ -58,3 +59,23 @@ double max = 100;
 double afdi = -2;
 int priority = 2;
 char op[] = "NOP";
+
+// a robot that runs through itself or past its joint stops has not done the task: both
+// counts are requirements of the first group, with completion (issue 22, docs/synthesis-quality.md)
+#metric3
+char name[] = "collisionMetric";
+double min = 0;
+double max = 100;
+double afdi = -10;
+int priority = 0;
+char op[] = "<=";
+double thresh = 0;
+
+#metric4
+char name[] = "jointLimitMetric";
+double min = 0;
+double max = 100;
+double afdi = -10;
+int priority = 0;
+char op[] = "<=";
+double thresh = 0;

@@ -1,7 +1,8 @@
 // payload_lift synthesis: evolve, from a base and a tool (kernel.l), a fixed-base arm that
 // carries the 4 kg box of eval.p along its path in dynamic simulation; then one whose motors
 // are never asked for more than their peak torque; then a light one. Requirement
-// Prioritization: the groups are completion (priority 0), actuator saturation (1), mass (2).
+// Prioritization: the groups are completion with no collision and no joint-limit violation
+// (priority 0), actuator saturation (1), mass (2).
 // The default run takes about a minute on two cores (tasks/README.md).
 int readPopulation = 0;
 int numTaskParams = 0;
@@ -20,7 +21,7 @@ int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
 
 int numFilters = 2;
-int numMetrics = 5;
+int numMetrics = 7;
 enum selectionMode = req;
 
 // five joints at least: the tool must stay pointing down while it moves in x, y and z
@@ -84,3 +85,23 @@ double max = 100;
 double afdi = -2;
 int priority = 2;
 char op[] = "NOP";
+
+// a robot that runs through itself or past its joint stops has not done the task: both
+// counts are requirements of the first group, with completion (issue 22, docs/synthesis-quality.md)
+#metric5
+char name[] = "collisionMetric";
+double min = 0;
+double max = 100;
+double afdi = -10;
+int priority = 0;
+char op[] = "<=";
+double thresh = 0;
+
+#metric6
+char name[] = "jointLimitMetric";
+double min = 0;
+double max = 100;
+double afdi = -10;
+int priority = 0;
+char op[] = "<=";
+double thresh = 0;

@@ -53,11 +53,12 @@ bool found_feasible_design(const std::string& log_file) {
 // the groups of tasks/payload_lift/pm.p: completion (with two shaping metrics), saturation, mass
 TEST(PayloadSynth, BundledPmFileHasCompletionSaturationAndMassGroups) {
   const PmSettings s = read_pm_settings(PFile::read(kBundledPm));
-  ASSERT_EQ(s.metrics.size(), 5u);
+  ASSERT_EQ(s.metrics.size(), 7u);
   const std::vector<int> groups = requirement_groups(s.metrics, s.selection_mode);
   const std::vector<std::string> names = {"pathCompletionMetric", "actuatorSaturationMetric", "timeMetric",
-                                          "actuatorSaturationMetric", "massMetric"};
-  const std::vector<int> expected_groups = {0, 0, 0, 1, 2};
+                                          "actuatorSaturationMetric", "massMetric", "collisionMetric",
+                                          "jointLimitMetric"};
+  const std::vector<int> expected_groups = {0, 0, 0, 1, 2, 0, 0};
   for (size_t i = 0; i < names.size(); ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(s.metrics[i].name, names[i]);
@@ -68,6 +69,11 @@ TEST(PayloadSynth, BundledPmFileHasCompletionSaturationAndMassGroups) {
   EXPECT_EQ(s.metrics[3].mode, MetricMode::Max);
   EXPECT_EQ(s.metrics[3].op, Comparison::Le);
   EXPECT_EQ(s.metrics[3].thresh, 1);
+  // a feasible arm does not collide or pass its joint limits (issue 22)
+  for (size_t i : {5u, 6u}) {
+    EXPECT_EQ(s.metrics[i].op, Comparison::Le) << i;
+    EXPECT_EQ(s.metrics[i].thresh, 0) << i;
+  }
   for (size_t i : {1u, 2u, 4u}) EXPECT_EQ(s.metrics[i].op, Comparison::Nop) << i;
 }
 

@@ -37,6 +37,7 @@ struct Checkpoint {
   double elapsed_seconds = 0;       // wall clock before this session
   double evaluation_seconds = 0;    // evaluation time summed over threads
   std::string stop;                 // Finished: why
+  std::optional<std::int64_t> first_feasible_all;  // first evaluation meeting every requirement
 };
 
 // FNV-1a of a text

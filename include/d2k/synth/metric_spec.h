@@ -47,6 +47,13 @@ double log_adjusted_fitness(const MetricSpec& m, double raw);
 // every test, Nop included
 bool satisfies(const MetricSpec& m, double raw);
 
+// "==", "<=", ..., "NOP"
+const char* to_string(Comparison op);
+
+// how far raw is inside its requirement, in raw units: positive (or 0 at the threshold) when
+// met, negative when missed by that much; NaN for NOP
+double requirement_margin(const MetricSpec& m, double raw);
+
 // the requirement group of each metric: in req mode the distinct priority numbers ranked from
 // the smallest (group 0); in weightedSum mode every metric is in group 0
 std::vector<int> requirement_groups(const std::vector<MetricSpec>& metrics, SelectionMode mode);

@@ -6,12 +6,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "d2k/model/configuration.h"
+#include "d2k/sim/evaluation.h"
 #include "d2k/synth/individual.h"
+#include "d2k/synth/metric_spec.h"
 
 namespace d2k {
 
@@ -19,7 +22,7 @@ struct SynthOptions {
   int threads = 0;              // 0: OpenMP's default (one per core)
   std::uint64_t seed = 1;       // run seed
   std::string out_dir = "out";  // logs, populations and exported designs
-  std::optional<int> budget;    // evaluations at most (overrides maxIndividuals/debugLimit when smaller)
+  std::optional<int> budget;    // evaluations at most, in place of debugLimit (and of maxIndividuals when smaller)
   bool progress = true;         // live progress line on stderr
   bool random_search = false;   // baseline: every new design drawn from the kernels, no GA
 };
@@ -27,16 +30,52 @@ struct SynthOptions {
 // designs created per batch: fixed, so results do not depend on the thread count
 constexpr int kBatchSize = 16;
 
+// a feasibly-optimal design as the end of a run wrote it to OUT/optimal/
+struct ExportedDesign {
+  std::size_t member = 0;  // index into SynthSummary::population
+  std::string file;        // the .l, relative to the run folder
+  std::string mjcf;        // the MJCF, relative to the run folder; empty when it cannot be built
+  bool feasible = false;   // meets every requirement of every group
+  Evaluation evaluation;   // the design evaluated again, every metric
+};
+
+// what became of the designs the pm made in one requirement group (creation and breeding)
+// and of their evaluations
+struct GroupCounts {
+  std::int64_t made = 0;       // designs made, accepted or not
+  std::int64_t invalid = 0;    // failed the design rules (design_rules.h)
+  std::int64_t duplicate = 0;  // already in the population or the batch (preventDuplicates)
+  std::map<std::string, std::int64_t> filtered;  // rejected, by filter class
+  std::int64_t evaluated = 0;  // evaluations counted in the group
+  std::int64_t completed = 0;  // ... that completed the task
+  std::int64_t stuck = 0;      // ... whose tools stopped short of their paths
+  std::int64_t timeout = 0;    // ... that ran into simTimeout
+  std::int64_t failed = 0;     // ... that could not be simulated (compile errors, NaN, maxRealtime)
+  std::int64_t feasible = 0;   // ... that met every requirement of every group
+};
+
 struct SynthSummary {
   std::vector<Individual> population;
   std::vector<std::size_t> optimal;  // feasibly-optimal set, indices into population
   std::int64_t evaluations = 0;
   int group = 0;                     // requirement group at the end
-  bool feasible = false;             // the optimal set is feasible for that group
+  int last_group = 0;                // the pm's last requirement group
+  bool group_feasible = false;       // the optimal set is feasible for the group at the end
+  bool feasible = false;             // a design of the optimal set meets every requirement of every group
+  std::optional<std::int64_t> first_feasible;  // the first evaluation that met every requirement
   std::string stop;                  // why the run ended
   double seconds = 0;                // wall clock
   double evaluation_seconds = 0;     // summed over threads
   std::vector<std::string> exported;  // files written for the optimal designs
+  std::vector<ExportedDesign> designs;  // the optimal set as exported, in optimal order
+  std::vector<MetricSpec> metrics;   // the pm's metrics and requirements
+  SelectionMode selection_mode = SelectionMode::Req;
+  std::uint64_t seed = 1;
+  bool random_search = false;
+  std::string out_dir;
+  std::string eval_file;             // the evaluator p-file (evalParamFile), for `d2k eval`
+  int threads = 1;                   // evaluation threads used
+  std::vector<GroupCounts> groups;  // per requirement group, since the run (or its resume) began
 };
 
 // runs the pm p-file (paths in it relative to its folder) and writes, in options.out_dir:

@@ -2,12 +2,14 @@
 // exit status 2 with the message on stderr.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "options.h"
 #include "d2k/io/data_dir.h"
 #include "d2k/io/input_error.h"
+#include "d2k/io/io_error.h"
 #include <mujoco/mujoco.h>
 
 namespace d2k::cli {
@@ -90,6 +92,12 @@ void print_help() {
   std::cout << "d2k " D2K_VERSION " - robot configuration synthesis (a Darwin2K re-creation on MuJoCo)\n\n"
                "usage: d2k <command> [args]\n       d2k <command> --help\n\ncommands:\n";
   for (const auto& c : d2k::cli::commands()) std::printf("  %-8s %s\n", c.name, c.summary);
+  std::cout << "\nexit status:\n"
+               "  0  success\n"
+               "  1  a negative result: a check, comparison or design evaluation failed\n"
+               "  2  bad input or usage (file:line:col and what was expected), or an output refused\n"
+               "     (a link, a run folder another run holds)\n"
+               "  3  the operating system refused to write an output (its reason is printed)\n";
 }
 
 }  // namespace
@@ -123,6 +131,12 @@ int main(int argc, char** argv) {
     } catch (const d2k::InputError& e) {
       std::cerr << e.what() << "\n";
       return kBadInput;
+    } catch (const d2k::IoError& e) {
+      std::cerr << "d2k " << c.name << ": " << e.what() << "\n";
+      return kIoError;
+    } catch (const std::filesystem::filesystem_error& e) {
+      std::cerr << "d2k " << c.name << ": " << e.what() << "\n";
+      return kIoError;
     } catch (const std::exception& e) {
       std::cerr << "d2k " << c.name << ": " << e.what() << "\n";
       return kFailed;

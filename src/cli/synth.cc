@@ -1,4 +1,6 @@
 // d2k synth: the population manager on a pm p-file (default: the bundled arm_path task).
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -10,15 +12,28 @@
 namespace d2k::cli {
 namespace {
 
-long long integer_option(const Options& o, const std::string& name, long long fallback, long long lo) {
+// a thread count beyond any machine d2k runs on: each thread gets a workspace
+constexpr std::uint64_t kMaxThreads = 1024;
+
+// the value of an integer option in [lo, hi], or fallback when not given: every digit is
+// checked, so 4294967297 is refused, not cut to 1
+std::uint64_t integer_option(const Options& o, const std::string& name, std::uint64_t fallback, std::uint64_t lo,
+                             std::uint64_t hi) {
   if (!o.values.count(name)) return fallback;
-  try {
-    size_t used = 0;
-    const long long v = std::stoll(o.get(name), &used);
-    if (used == o.get(name).size() && v >= lo) return v;
-  } catch (const std::exception&) {
+  const std::string& text = o.get(name);
+  std::uint64_t v = 0;
+  bool ok = !text.empty();
+  for (const char ch : text) {
+    const unsigned digit = static_cast<unsigned char>(ch) - '0';
+    if (digit > 9 || v > (UINT64_MAX - digit) / 10) {
+      ok = false;
+      break;
+    }
+    v = v * 10 + digit;
   }
-  throw UsageError("expected an integer of at least " + std::to_string(lo) + " for " + name + ", found " + o.get(name));
+  if (ok && v >= lo && v <= hi) return v;
+  throw UsageError("expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + " for " + name +
+                   ", found " + (text.empty() ? "an empty value" : "`" + text + "`"));
 }
 
 }  // namespace
@@ -32,10 +47,11 @@ int run_synth(const Args& args) {
   }
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
-  so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0));
-  so.seed = static_cast<std::uint64_t>(integer_option(o, "--seed", 1, 0));
+  so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0, kMaxThreads));
+  so.seed = integer_option(o, "--seed", 1, 0, UINT64_MAX);
   so.out_dir = o.get("--out", "out");
-  if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1));
+  if (so.out_dir.empty()) throw UsageError("expected a folder for --out, found an empty name");
+  if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1, INT_MAX));
   so.progress = !o.has("--quiet");
   if (o.positional.empty() && !resume) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
   const SynthSummary s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);

@@ -1,9 +1,11 @@
 #include "d2k/io/input_error.h"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 namespace d2k {
 
@@ -38,49 +40,56 @@ std::string quoted(const std::string& text) {
   return "`" + shown + "`";
 }
 
+namespace {
+
+// what a path that is not a regular file is, for the refusal
+const char* kind_of(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+InputError too_large(const std::string& path, std::uintmax_t max_bytes, const std::string& found) {
+  return InputError({path, 0, 0}, "expected a file of at most " + std::to_string(max_bytes) + " bytes, found " + found);
+}
+
+}  // namespace
+
 std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open file for reading");
+  if (path.empty()) throw InputError({path, 0, 0}, "expected a file name, found an empty one");
+  // O_NONBLOCK: a FIFO is refused below instead of waiting for a writer
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError({path, 0, 0}, std::string("cannot open file for reading: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    // a device (/dev/zero) or a FIFO has no end to read to
+    throw InputError({path, 0, 0}, std::string("expected a regular file, found ") + kind_of(st.st_mode));
+  }
   // a regular file says its size: an over-large one is refused before it is read
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(path, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > max_bytes) {
-      throw InputError({path, 0, 0}, "expected a file of at most " + std::to_string(max_bytes) + " bytes, found " +
-                                         std::to_string(size) + " bytes");
-    }
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw too_large(path, max_bytes, std::to_string(st.st_size) + " bytes");
   }
   std::string text;
   char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      if (n < 0) throw InputError({path, 0, 0}, std::string("error while reading file: ") + std::strerror(err));
+      return text;
+    }
+    text.append(chunk, static_cast<size_t>(n));
+    // the file may grow while it is read
     if (text.size() > max_bytes) {
-      throw InputError({path, 0, 0}, "expected a file of at most " + std::to_string(max_bytes) +
-                                         " bytes, found a larger one");
+      ::close(fd);
+      throw too_large(path, max_bytes, "a larger one");
     }
-  }
-  if (in.bad()) throw InputError({path, 0, 0}, "error while reading file");
-  return text;
-}
-
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  // the temp file sits beside the target so rename() stays within one file system
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
-    ok = (std::fflush(f) == 0) && ok;
-    ok = (::fsync(::fileno(f)) == 0) && ok;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + tmp);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
   }
 }
 

@@ -291,16 +291,8 @@ PFile PFile::read(const std::string& path) {
       !ec) {
     throw InputError({path, 0, 0}, too_big);
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open file for reading");
-  // read in chunks so that a device or pipe without a size cannot exhaust memory
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxPFileBytes) throw InputError({path, 0, 0}, too_big);
-  }
-  if (in.bad()) throw InputError({path, 0, 0}, "error while reading file");
+  // refuses devices and FIFOs, names the OS's reason, stops at the limit
+  const std::string text = read_text_file(path, kMaxPFileBytes);
   return parse(text, path);
 }
 

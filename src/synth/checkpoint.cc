@@ -1,10 +1,13 @@
 #include "d2k/synth/checkpoint.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
+#include "d2k/synth/pm_settings.h"
 
 namespace d2k {
 namespace {
@@ -14,6 +17,9 @@ using nlohmann::json;
 constexpr int kVersion = 1;
 // a checkpoint holds at most the initial population as text: far below this
 constexpr std::uintmax_t kMaxCheckpointBytes = std::uintmax_t{1} << 30;
+// designs in one list: no run holds more than kMaxPopulationSize (checked against the run's own
+// sizes on resume)
+constexpr size_t kMaxCheckpointDesigns = kMaxPopulationSize;
 
 const char* phase_name(RunPhase p) {
   switch (p) {
@@ -47,60 +53,128 @@ json individuals_json(const std::vector<Individual>& inds) {
   return a;
 }
 
+// reads a checkpoint's values; every error names the file and the value's JSON pointer
+// (checkpoint.json#/tracker/group), and every integer is range-checked before it narrows
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError({file_, 0, 0}, "expected " + what + " for checkpoint key " + d2k::quoted(key));
+  [[noreturn]] void fail(const std::string& ptr, const std::string& what, const std::string& found) const {
+    throw InputError({file_ + "#" + ptr, 0, 0}, "expected " + what + ", found " + found);
+  }
+  [[noreturn]] void fail_value(const std::string& ptr, const std::string& what, const json& found) const {
+    fail(ptr, what, shown(found));
   }
 
-  const json& at(const json& obj, const std::string& key) const {
-    if (!obj.is_object() || !obj.contains(key)) fail(key, "a value");
+  const json& at(const json& obj, const std::string& ptr, const std::string& key) const {
+    if (!obj.is_object()) fail_value(ptr, "an object", obj);
+    if (!obj.contains(key)) fail(ptr + "/" + key, "a value", "none");
     return obj.at(key);
   }
-  template <class T>
-  T get(const json& obj, const std::string& key, const char* what) const {
-    const json& v = at(obj, key);
-    try {
-      return v.get<T>();
-    } catch (const json::exception&) {
-      fail(key, what);
-    }
+  bool flag(const json& obj, const std::string& ptr, const std::string& key) const {
+    const json& v = at(obj, ptr, key);
+    if (!v.is_boolean()) fail_value(ptr + "/" + key, "true or false", v);
+    return v.get<bool>();
   }
-  std::int64_t count(const json& obj, const std::string& key, std::int64_t lo) const {
-    const json& v = at(obj, key);
-    if (!v.is_number_integer() || v.get<std::int64_t>() < lo) fail(key, "an integer of at least " + std::to_string(lo));
+  std::string text(const json& obj, const std::string& ptr, const std::string& key) const {
+    const json& v = at(obj, ptr, key);
+    if (!v.is_string()) fail_value(ptr + "/" + key, "a string", v);
+    return v.get<std::string>();
+  }
+  double seconds(const json& obj, const std::string& ptr, const std::string& key) const {
+    const json& v = at(obj, ptr, key);
+    if (!v.is_number() || !(v.get<double>() >= 0) || !std::isfinite(v.get<double>())) {
+      fail_value(ptr + "/" + key, "a number of seconds of at least 0", v);
+    }
+    return v.get<double>();
+  }
+  // an integer in [lo, hi]; a larger one is refused, never wrapped or rounded
+  std::int64_t integer(const json& obj, const std::string& ptr, const std::string& key, std::int64_t lo,
+                       std::int64_t hi) const {
+    const json& v = at(obj, ptr, key);
+    bool fits = false;
+    if (v.is_number_unsigned()) {
+      const std::uint64_t u = v.get<std::uint64_t>();
+      fits = u <= static_cast<std::uint64_t>(hi) && (lo <= 0 || u >= static_cast<std::uint64_t>(lo));
+    } else if (v.is_number_integer()) {
+      fits = v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
+    }
+    if (!fits) fail_value(ptr + "/" + key, "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), v);
     return v.get<std::int64_t>();
+  }
+  std::uint64_t unsigned64(const json& obj, const std::string& ptr, const std::string& key) const {
+    const json& v = at(obj, ptr, key);
+    if (!v.is_number_unsigned()) fail_value(ptr + "/" + key, "an integer from 0 to " + std::to_string(UINT64_MAX), v);
+    return v.get<std::uint64_t>();
+  }
+
+  std::vector<double> metrics(const json& obj, const std::string& ptr) const {
+    const json& m = at(obj, ptr, "metrics");
+    const char* what = "an array of numbers, \"inf\", \"-inf\" or null";
+    if (!m.is_array()) fail_value(ptr + "/metrics", what, m);
+    std::vector<double> raw;
+    for (size_t k = 0; k < m.size(); ++k) {
+      const json& v = m[k];
+      if (v.is_null()) raw.push_back(std::nan(""));
+      else if (v.is_number()) raw.push_back(v.get<double>());
+      else if (v == "inf" || v == "-inf") raw.push_back(v == "inf" ? INFINITY : -INFINITY);
+      else fail_value(ptr + "/metrics/" + std::to_string(k), what, v);
+    }
+    return raw;
   }
 
   std::vector<Individual> individuals(const json& obj, const std::string& key) const {
-    const json& a = at(obj, key);
-    if (!a.is_array()) fail(key, "an array of designs");
+    const json& a = at(obj, "", key);
+    if (!a.is_array()) fail_value("/" + key, "an array of designs", a);
+    if (a.size() > kMaxCheckpointDesigns) {
+      fail("/" + key, "at most " + std::to_string(kMaxCheckpointDesigns) + " designs", std::to_string(a.size()));
+    }
     std::vector<Individual> out;
     for (size_t k = 0; k < a.size(); ++k) {
-      const std::string name = key + "[" + std::to_string(k) + "]";
+      const std::string ptr = "/" + key + "/" + std::to_string(k);
       Individual ind;
-      ind.birth = static_cast<std::uint64_t>(count(a[k], "birth", 0));
-      ind.failed = get<bool>(a[k], "failed", "true or false");
-      ind.reason = get<std::string>(a[k], "reason", "a string");
-      const json& m = at(a[k], "metrics");
-      if (!m.is_array()) fail(name + ".metrics", "an array of numbers, \"inf\", \"-inf\" or null");
-      for (const auto& v : m) {
-        if (v.is_null()) ind.raw.push_back(std::nan(""));
-        else if (v.is_number()) ind.raw.push_back(v.get<double>());
-        else if (v == "inf" || v == "-inf") ind.raw.push_back(v == "inf" ? INFINITY : -INFINITY);
-        else fail(name + ".metrics", "an array of numbers, \"inf\", \"-inf\" or null");
-      }
-      ind.config = parse_configuration(get<std::string>(a[k], "configuration", "a string"), file_ + ": " + name);
+      ind.birth = static_cast<std::uint64_t>(integer(a[k], ptr, "birth", 0, INT64_MAX));
+      ind.failed = flag(a[k], ptr, "failed");
+      ind.reason = text(a[k], ptr, "reason");
+      ind.raw = metrics(a[k], ptr);
+      ind.config = parse_configuration(text(a[k], ptr, "configuration"), file_ + "#" + ptr + "/configuration");
       out.push_back(std::move(ind));
     }
     return out;
   }
 
  private:
+  // a value as it stood in the file, cut short
+  static std::string shown(const json& v) {
+    std::string s = v.dump();
+    if (s.size() > 40) s = s.substr(0, 40) + "...";
+    return s;
+  }
+
   std::string file_;
 };
+
+// line and column of a byte offset
+SourceLocation location_of(const std::string& file, const std::string& text, size_t byte) {
+  int line = 1, col = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, col = 1;
+    else ++col;
+  }
+  return {file, line, col};
+}
+
+json parse_json(const std::string& text, const std::string& file) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(location_of(file, text, e.byte > 0 ? e.byte - 1 : 0),
+                     "expected a d2k checkpoint (JSON), found malformed JSON");
+  } catch (const json::exception&) {
+    // the only other failure of parse: a number beyond a double (1e999), which names no place
+    throw InputError({file, 0, 0}, "expected a d2k checkpoint (JSON) whose numbers fit a double, found a larger one");
+  }
+}
 
 }  // namespace
 
@@ -138,47 +212,38 @@ std::string checkpoint_text(const Checkpoint& c) {
 }
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // byte offset -> line and column
-    int line = 1, col = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    throw InputError({file, line, col}, "expected a d2k checkpoint (JSON), found malformed JSON");
-  }
+  const json j = parse_json(text, file);
   const Reader r(file);
   if (!j.is_object() || !j.contains("d2kCheckpoint") || j["d2kCheckpoint"] != kVersion) {
     throw InputError({file, 0, 0}, "expected a d2k checkpoint of version " + std::to_string(kVersion));
   }
   Checkpoint c;
-  c.pm_file = r.get<std::string>(j, "pmFile", "a string");
-  c.pm_hash = r.get<std::uint64_t>(j, "pmHash", "an unsigned integer");
-  c.seed = r.get<std::uint64_t>(j, "seed", "an unsigned integer");
-  if (!r.at(j, "budget").is_null()) c.budget = static_cast<int>(r.count(j, "budget", 1));
-  c.random_search = r.get<bool>(j, "randomSearch", "true or false");
-  const std::string phase = r.get<std::string>(j, "phase", "a string");
+  c.pm_file = r.text(j, "", "pmFile");
+  c.pm_hash = r.unsigned64(j, "", "pmHash");
+  c.seed = r.unsigned64(j, "", "seed");
+  if (!r.at(j, "", "budget").is_null()) c.budget = static_cast<int>(r.integer(j, "", "budget", 1, INT_MAX));
+  c.random_search = r.flag(j, "", "randomSearch");
+  const std::string phase = r.text(j, "", "phase");
   if (phase == "initial") c.phase = RunPhase::Initial;
   else if (phase == "steady") c.phase = RunPhase::Steady;
   else if (phase == "finished") c.phase = RunPhase::Finished;
-  else r.fail("phase", "initial, steady or finished");
-  c.next_birth = static_cast<std::uint64_t>(r.count(j, "nextBirth", 0));
-  c.creation_tries = static_cast<int>(r.count(j, "creationTries", 0));
-  c.evaluations = r.count(j, "evaluations", 0);
-  const json& t = r.at(j, "tracker");
-  c.tracker.group = static_cast<int>(r.count(t, "group", 0));
-  c.tracker.next_index = r.count(t, "nextIndex", 0);
-  c.tracker.group_start = r.count(t, "groupStart", 0);
-  if (!r.at(t, "firstFeasible").is_null()) c.tracker.first_feasible = r.count(t, "firstFeasible", 0);
-  c.tracker.stopped = r.get<bool>(t, "stopped", "true or false");
-  c.last_pop_log = r.count(j, "lastPopLog", -1);
-  c.last_optimal_log = r.count(j, "lastOptimalLog", -1);
-  c.elapsed_seconds = r.get<double>(j, "elapsedSeconds", "a number");
-  c.evaluation_seconds = r.get<double>(j, "evaluationSeconds", "a number");
-  c.stop = r.get<std::string>(j, "stop", "a string");
+  else r.fail_value("/phase", "initial, steady or finished", j["phase"]);
+  c.next_birth = static_cast<std::uint64_t>(r.integer(j, "", "nextBirth", 0, INT64_MAX));
+  c.creation_tries = static_cast<int>(r.integer(j, "", "creationTries", 0, INT_MAX));
+  c.evaluations = r.integer(j, "", "evaluations", 0, INT64_MAX);
+  const json& t = r.at(j, "", "tracker");
+  c.tracker.group = static_cast<int>(r.integer(t, "/tracker", "group", 0, INT_MAX));
+  c.tracker.next_index = r.integer(t, "/tracker", "nextIndex", 0, INT64_MAX);
+  c.tracker.group_start = r.integer(t, "/tracker", "groupStart", 0, INT64_MAX);
+  if (!r.at(t, "/tracker", "firstFeasible").is_null()) {
+    c.tracker.first_feasible = r.integer(t, "/tracker", "firstFeasible", 0, INT64_MAX);
+  }
+  c.tracker.stopped = r.flag(t, "/tracker", "stopped");
+  c.last_pop_log = r.integer(j, "", "lastPopLog", -1, INT64_MAX);
+  c.last_optimal_log = r.integer(j, "", "lastOptimalLog", -1, INT64_MAX);
+  c.elapsed_seconds = r.seconds(j, "", "elapsedSeconds");
+  c.evaluation_seconds = r.seconds(j, "", "evaluationSeconds");
+  c.stop = r.text(j, "", "stop");
   c.population = r.individuals(j, "population");
   c.pending = r.individuals(j, "pending");
   return c;

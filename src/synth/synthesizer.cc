@@ -6,8 +6,6 @@
 #include <omp.h>
 #include <unistd.h>
 
-#include <fcntl.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,12 +16,14 @@
 
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
+#include "d2k/io/named_file.h"
 #include "d2k/io/pfile.h"
 #include "d2k/mjcf/model_cache.h"
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
 #include "d2k/synth/checkpoint.h"
+#include "d2k/synth/checkpoint_check.h"
 #include "d2k/synth/design_rules.h"
 #include "d2k/synth/filters.h"
 #include "d2k/synth/module_db.h"
@@ -31,6 +31,7 @@
 #include "d2k/synth/pm_settings.h"
 #include "d2k/synth/requirement_tracker.h"
 #include "d2k/synth/rng.h"
+#include "d2k/synth/run_folder.h"
 #include "d2k/synth/selection.h"
 
 namespace d2k {
@@ -50,35 +51,20 @@ std::string fixed(double v, int digits = 4) {
   return buf;
 }
 
-// appends to a file with one write(2), so a killed run leaves whole rows (but for a rare cut at a
-// page boundary, which a resume truncates away: the checkpoint counts the rows that belong)
-void append_to_file(const std::string& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
-    }
-    done += static_cast<size_t>(n);
-  }
-  ::close(fd);
-}
-
 class Synthesizer {
  public:
-  Synthesizer(const std::string& pm_file, const SynthOptions& o, std::optional<Checkpoint> resume)
-      : opt_(o), pm_text_(read_text_file(pm_file)), pfile_(PFile::parse(pm_text_, pm_file)), resume_(std::move(resume)) {
+  // folder: the run folder, locked already (a resume); none: made once the inputs are read
+  Synthesizer(const std::string& pm_file, const SynthOptions& o, std::optional<Checkpoint> resume,
+              std::unique_ptr<RunFolder> folder = nullptr)
+      : opt_(o), pm_text_(read_text_file(pm_file)), pfile_(PFile::parse(pm_text_, pm_file)), folder_(std::move(folder)),
+        resume_(std::move(resume)) {
     s_ = read_pm_settings(pfile_);
     if (s_.eval_type != "pathEvaluator") {
       throw InputError(pfile_.value_location("", "evalType"),
                        "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
     }
     filters_ = make_cfg_filters(s_.filters, pfile_);
-    PFile task_file = PFile::read(s_.eval_param_file);
+    PFile task_file = named(s_.eval_param_file, "evalParamFile", [&] { return PFile::read(s_.eval_param_file); });
     task_ = read_task(task_file);
     for (const auto& w : task_file.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
     for (const auto& w : pfile_.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
@@ -87,9 +73,10 @@ class Synthesizer {
                        "expected numTaskParams to match the evaluator's " + std::to_string(task_.task_params.size()) +
                            ", found " + std::to_string(s_.num_task_params));
     }
-    db_ = read_component_db(s_.component_db_filename);
-    modules_ = read_module_db(s_.module_db_filename);
-    for (const auto& e : read_population_or_configuration(s_.kernel_filename)) {
+    db_ = named(s_.component_db_filename, "componentDBFilename", [&] { return read_component_db(s_.component_db_filename); });
+    modules_ = named(s_.module_db_filename, "moduleDBFilename", [&] { return read_module_db(s_.module_db_filename); });
+    const std::string kernel_var = pfile_.has("", "kernelFilename") ? "kernelFilename" : "embryoFilename";
+    for (const auto& e : named(s_.kernel_filename, kernel_var, [&] { return read_population_or_configuration(s_.kernel_filename); })) {
       check_design(e);
       kernels_.push_back(e);
     }
@@ -97,12 +84,11 @@ class Synthesizer {
     if (opt_.budget && (s_.debug_limit <= 0 || *opt_.budget < s_.debug_limit)) s_.debug_limit = *opt_.budget;
     threads_ = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
     workspaces_.resize(threads_);
-    fs::create_directories(opt_.out_dir);
-    // the settings beside the results, for `d2k report` (metric directions, thresholds)
-    const fs::path copy = fs::path(opt_.out_dir) / "pm.p";
-    if (!fs::exists(copy) || !fs::equivalent(pm_file, copy)) {
-      fs::copy_file(pm_file, copy, fs::copy_options::overwrite_existing);
-    }
+    if (!folder_) folder_ = std::make_unique<RunFolder>(opt_.out_dir);
+    // the settings beside the results, for `d2k report` (metric directions, thresholds); the
+    // text read, not the file copied, so that a link at OUT/pm.p is refused, not followed
+    std::error_code ec;
+    if (!fs::equivalent(pm_file, folder_->path("pm.p"), ec)) folder_->write("pm.p", pm_text_);
     pm_file_ = fs::absolute(pm_file).lexically_normal().string();
   }
 
@@ -113,7 +99,7 @@ class Synthesizer {
     if (!resume_) {
       std::string header = "index,birth,group,status,feasible";
       for (const auto& m : s_.metrics) header += "," + metric_column(m);
-      write_file_atomically(log_path(), header + ",modules,reason\n");
+      folder_->write("evaluations.csv", header + ",modules,reason\n");
       read_initial_population();
       save_checkpoint();
     }
@@ -134,14 +120,23 @@ class Synthesizer {
   }
 
  private:
+  // a configuration, or a population of them; an empty or comment-only file is the
+  // configuration reader's error (there is nothing to create designs from)
   static std::vector<Configuration> read_population_or_configuration(const std::string& path) {
     std::vector<Configuration> out;
     try {
       out.push_back(read_configuration(path));
     } catch (const InputError&) {
       for (auto& e : read_population(path)) out.push_back(std::move(e.config));
+      if (out.empty()) throw;
     }
     return out;
+  }
+
+  // read() of a file the pm names in var: a missing or unreadable file points at that line
+  template <class F>
+  auto named(const std::string& path, const std::string& var, F&& read) const -> decltype(read()) {
+    return read_named_file(pfile_, "", var, path, std::forward<F>(read));
   }
 
   bool acceptable(const Configuration& c, const std::vector<Individual>& batch) const {
@@ -174,7 +169,15 @@ class Synthesizer {
   // fitness join at once, the others wait in pending_ for evaluation
   void read_initial_population() {
     if (!s_.read_population) return;
-    for (auto& e : read_population(s_.pop_filename)) {
+    std::vector<PopulationEntry> read = named(s_.pop_filename, "popFilename", [&] { return read_population(s_.pop_filename); });
+    if (read.empty()) {
+      throw InputError({s_.pop_filename, 1, 1}, "expected at least one configuration for readPopulation = 1, found none");
+    }
+    if (read.size() > static_cast<size_t>(kMaxPopulationSize)) {
+      throw InputError({s_.pop_filename, 0, 0}, "expected at most " + std::to_string(kMaxPopulationSize) +
+                                                    " configurations for readPopulation = 1, found " + std::to_string(read.size()));
+    }
+    for (auto& e : read) {
       Individual ind{std::move(e.config), {}, next_birth_++, false, ""};
       if (s_.read_fitness && !s_.reevaluate_population && e.metrics.size() == s_.metrics.size()) {
         ind.raw = e.metrics;
@@ -293,7 +296,7 @@ class Synthesizer {
   // evaluations.csv gets the rows of the evaluations since the last flush
   void flush_log() {
     if (log_.empty()) return;
-    append_to_file(log_path(), log_);
+    folder_->append("evaluations.csv", log_);
     log_.clear();
   }
 
@@ -318,7 +321,7 @@ class Synthesizer {
     c.elapsed_seconds = elapsed();
     c.evaluation_seconds = eval_seconds_;
     c.stop = stop_.value_or("");
-    write_file_atomically((fs::path(opt_.out_dir) / "checkpoint.json").string(), checkpoint_text(c));
+    folder_->write("checkpoint.json", checkpoint_text(c));
   }
 
   // the state of a checkpoint, checked against this run's settings; evaluations.csv cut to the
@@ -326,12 +329,7 @@ class Synthesizer {
   RequirementTracker restore(const Checkpoint& c) {
     const std::string where = (fs::path(opt_.out_dir) / "checkpoint.json").string();
     const auto bad = [&](const std::string& what) { throw InputError({where, 0, 0}, "expected " + what); };
-    const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
-    if (std::find(groups.begin(), groups.end(), c.tracker.group) == groups.end()) bad("a requirement group of the pm file");
-    if (c.tracker.next_index != c.evaluations) bad("the tracker to count every evaluation");
-    for (const auto* list : {&c.population, &c.pending})
-      for (const auto& ind : *list)
-        if (ind.raw.size() != (list == &c.population ? s_.metrics.size() : 0)) bad("one value per metric for every design");
+    check_checkpoint_fits(c, s_, where);
     phase_ = c.phase;
     pop_ = c.population;
     pending_ = c.pending;
@@ -352,7 +350,7 @@ class Synthesizer {
       if (nl == std::string::npos) bad(std::to_string(c.evaluations) + " rows in " + log_path());
       end = nl + 1;
     }
-    if (end != text.size()) write_file_atomically(log_path(), text.substr(0, end));
+    if (end != text.size()) folder_->write("evaluations.csv", text.substr(0, end));
     return RequirementTracker(s_, c.tracker);
   }
 
@@ -472,7 +470,7 @@ class Synthesizer {
   }
 
   void write_population(const std::string& name, const std::vector<Individual>& inds) const {
-    write_file_atomically((fs::path(opt_.out_dir) / name).string(), write_population_text(inds));
+    folder_->write(name, write_population_text(inds));
   }
 
   std::string write_population_text(const std::vector<Individual>& inds) const {
@@ -547,25 +545,29 @@ class Synthesizer {
     std::fflush(stderr);
   }
 
+  // each optimal design as .l and, when it builds, MJCF; a write that fails ends the run
+  // with its reason (only a design that cannot be built goes without its .xml)
   std::vector<std::string> export_optimal() const {
     std::vector<std::string> files;
-    const fs::path dir = fs::path(opt_.out_dir) / "optimal";
-    fs::create_directories(dir);
     for (const auto& ind : optimal_set()) {
-      const std::string base = (dir / ("design" + std::to_string(ind.birth))).string();
-      write_file_atomically(base + ".l", write_configuration(ind.config));
-      try {
-        const Design d = prepare_design(task_, ind.config, db_, nullptr);
-        if (d.model) {
-          write_file_atomically(base + ".xml", d.mjcf);
-          files.push_back(base + ".xml");
-        }
-      } catch (const std::exception&) {
-        // a design that cannot be built keeps its .l only
+      const std::string base = "optimal/design" + std::to_string(ind.birth);
+      folder_->write(base + ".l", write_configuration(ind.config));
+      files.push_back(folder_->path(base + ".l"));
+      if (const std::optional<std::string> mjcf = built_mjcf(ind.config)) {
+        folder_->write(base + ".xml", *mjcf);
+        files.push_back(folder_->path(base + ".xml"));
       }
-      files.push_back(base + ".l");
     }
     return files;
+  }
+
+  std::optional<std::string> built_mjcf(const Configuration& c) const {
+    try {
+      const Design d = prepare_design(task_, c, db_, nullptr);
+      if (d.model) return d.mjcf;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
   }
 
   SynthSummary summary(const std::string& why) const {
@@ -586,6 +588,7 @@ class Synthesizer {
   std::string pm_text_;
   PFile pfile_;
   std::string pm_file_;  // absolute
+  std::unique_ptr<RunFolder> folder_;
   PmSettings s_;
   std::vector<std::unique_ptr<CfgFilter>> filters_;
   Task task_;
@@ -627,6 +630,8 @@ SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& op
     throw InputError({path, 0, 0}, "expected the checkpoint of a d2k synth run, found no file (a run killed before "
                                    "its first batch has nothing to resume: start it again)");
   }
+  // locked before the checkpoint is read and anything in the folder changes
+  auto folder = std::make_unique<RunFolder>(out_dir);
   Checkpoint c = read_checkpoint(path);
   if (c.pm_hash != text_hash(read_text_file(c.pm_file))) {
     throw InputError({path, 0, 0}, "expected the pm p-file " + c.pm_file + " unchanged since the run began");
@@ -636,14 +641,10 @@ SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& op
   o.seed = c.seed;
   o.budget = c.budget;
   o.random_search = c.random_search;
-  // temp files of writes the kill cut short (write_file_atomically names them NAME.tmp.PID)
-  for (const auto& dir : {fs::path(out_dir), fs::path(out_dir) / "optimal"}) {
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& f : fs::directory_iterator(dir))
-      if (f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path());
-  }
+  // the temporaries of the writes the kill cut short
+  folder->remove_temporaries();
   const std::string pm = c.pm_file;
-  return Synthesizer(pm, o, std::move(c)).run();
+  return Synthesizer(pm, o, std::move(c), std::move(folder)).run();
 }
 
 }  // namespace d2k

@@ -28,6 +28,12 @@ TEST(Cli, HelpAndVersion) {
   CommandResult r = d2k_command("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* cmd : {"check", "show", "export", "render", "modules"}) EXPECT_NE(r.out.find(cmd), std::string::npos);
+  // every exit status, in the help and in the README's table
+  const std::string readme = d2k::read_text_file(D2K_SOURCE_DIR "/README.md");
+  for (const char* code : {"0", "1", "2", "3"}) {
+    EXPECT_NE(r.out.find("\n  " + std::string(code) + "  "), std::string::npos) << code;
+    EXPECT_NE(readme.find("\n| " + std::string(code) + " | "), std::string::npos) << code;
+  }
   r = d2k_command("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("MuJoCo 2.2.2"), std::string::npos);

@@ -234,7 +234,7 @@ TEST(ComponentDBFile, MissingAndOversizedFiles) {
     read_component_db(kData + "no_such.db");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.what(), kData + "no_such.db: cannot open file for reading");
+    EXPECT_EQ(e.what(), kData + "no_such.db: cannot open file for reading: No such file or directory");
   }
   EXPECT_EQ(error_of(std::string(kMaxComponentDBBytes + 1, ' '), "big.db"),
             "big.db: expected a componentDB of at most 16777216 bytes, found 16777217 bytes");

@@ -371,7 +371,7 @@ TEST(ConfigurationFile, TruncatedAndMutatedTextOnlyEverThrowsInputError) {
 
 TEST(ConfigurationFile, UnreadableFileNamesIt) {
   EXPECT_EQ(error_of([] { read_configuration("/nonexistent/x.l"); }),
-            "/nonexistent/x.l: cannot open file for reading");
+            "/nonexistent/x.l: cannot open file for reading: No such file or directory");
 }
 
 // ---- limits ----

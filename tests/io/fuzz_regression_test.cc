@@ -6,6 +6,8 @@
 // test writes the .expect files from what the readers give (then read them before committing).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +21,10 @@
 #include "d2k/mjcf/writer.h"
 #include "d2k/model/instantiate.h"
 #include "d2k/sim/task.h"
+#include "d2k/synth/checkpoint.h"
+#include "d2k/synth/filters.h"
 #include "d2k/synth/module_db.h"
+#include "d2k/synth/pm_settings.h"
 #include "support/test_support.h"
 
 namespace d2k {
@@ -52,6 +57,13 @@ std::vector<std::string> run_target(const std::string& target, const std::string
   if (target == "configuration") return {outcome([&] { parse_configuration(text, name); })};
   if (target == "population") return {outcome([&] { parse_population(text, name); })};
   if (target == "module_db") return {outcome([&] { parse_module_db(text, name); })};
+  if (target == "checkpoint") return {outcome([&] { checkpoint_text(parse_checkpoint(text, name)); })};
+  if (target == "pm_settings") {
+    return {outcome([&] {
+      const PFile p = PFile::parse(text, name);
+      make_cfg_filters(read_pm_settings(p).filters, p);
+    })};
+  }
   if (target == "path_file") {
     return {outcome([&] { parse_path_file(text, name, true); }), outcome([&] { parse_path_file(text, name, false); })};
   }
@@ -115,14 +127,18 @@ TEST(FuzzRegression, TaskSeedsAreAccepted) {
   }
 }
 
-// a file named in a p-file may be a device without a size: reading stops at the limit
-TEST(FuzzRegression, DeviceFileIsReadUpToTheLimit) {
-  try {
-    read_text_file("/dev/zero", 1 << 20);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/dev/zero: expected a file of at most 1048576 bytes, found a larger one");
-  }
+// a file named in a p-file may be a device or a FIFO: refused unread (/dev/zero once reached
+// 2.1 GB as a kernel file, read by two readers up to their limits)
+TEST(FuzzRegression, DevicesAndFifosAreRefusedUnread) {
+  EXPECT_EQ(test::error_of([] { read_text_file("/dev/zero", 1 << 20); }), "/dev/zero: expected a regular file, found a device");
+  EXPECT_EQ(test::error_of([] { PFile::read("/dev/zero"); }), "/dev/zero: expected a regular file, found a device");
+  EXPECT_EQ(test::error_of([] { read_configuration("/dev/zero"); }), "/dev/zero: expected a regular file, found a device");
+  const test::ScratchDir tmp("fifo");
+  const std::string fifo = (tmp / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  // no writer: a blocking open would wait forever
+  EXPECT_EQ(test::error_of([&] { read_text_file(fifo); }), fifo + ": expected a regular file, found a FIFO");
+  EXPECT_EQ(test::error_of([] { read_text_file(""); }), "<input>: expected a file name, found an empty one");
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ TEST(PathFile, MissingFileIsAnInputError) {
     read_path_file(kData + "no_such_file.txt", true);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.message(), "cannot open file for reading");
+    EXPECT_EQ(e.message(), "cannot open file for reading: No such file or directory");
   }
 }
 

@@ -507,7 +507,7 @@ TEST(PFile, EveryMalformedSampleGivesItsMessage) {
 }
 
 TEST(PFile, ReadErrorsNameTheFile) {
-  EXPECT_EQ(error_of([] { PFile::read("/nonexistent/eval.p"); }), "/nonexistent/eval.p: cannot open file for reading");
+  EXPECT_EQ(error_of([] { PFile::read("/nonexistent/eval.p"); }), "/nonexistent/eval.p: cannot open file for reading: No such file or directory");
   EXPECT_EQ(error_of([] { PFile::read(data("bad")); }), data("bad") + ": expected a p-file, found a directory");
 }
 

@@ -172,7 +172,7 @@ TEST(Render, UnwritablePathIsAnError) {
     render_png(s.model->get(), s.data.get(), opt, "/nonexistent/dir/robot.png");
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("cannot write /nonexistent/dir/robot.png.tmp.", 0), 0u) << e.what();
+    EXPECT_STREQ(e.what(), "cannot write /nonexistent/dir/robot.png: No such file or directory");
   }
 }
 

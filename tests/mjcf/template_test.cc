@@ -49,7 +49,7 @@ TEST(RobotTemplate, PathFollowsTheEnvironment) {
     load_robot_template();
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nowhere/mjcf_templates/robot.xml: cannot open file for reading");
+    EXPECT_STREQ(e.what(), "/nowhere/mjcf_templates/robot.xml: cannot open file for reading: No such file or directory");
   }
   ::unsetenv("D2K_DATA_DIR");
 }

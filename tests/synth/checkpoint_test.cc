@@ -83,17 +83,17 @@ TEST(Checkpoint, DamagedFilesAreClearErrors) {
   EXPECT_EQ(error_of("[1, 2]"), "run/checkpoint.json: expected a d2k checkpoint of version 1");
   std::string no_seed = good;
   no_seed.replace(no_seed.find("\"seed\""), 6, "\"sed\"");
-  EXPECT_EQ(error_of(no_seed), "run/checkpoint.json: expected a value for checkpoint key `seed`");
+  EXPECT_EQ(error_of(no_seed), "run/checkpoint.json#/seed: expected a value, found none");
   std::string bad_phase = good;
   bad_phase.replace(bad_phase.find("\"steady\""), 8, "\"done\"");
-  EXPECT_EQ(error_of(bad_phase), "run/checkpoint.json: expected initial, steady or finished for checkpoint key `phase`");
+  EXPECT_EQ(error_of(bad_phase), "run/checkpoint.json#/phase: expected initial, steady or finished, found \"done\"");
   std::string negative = good;
   negative.replace(negative.find("\"evaluations\": 38"), 17, "\"evaluations\": -3");
-  EXPECT_EQ(error_of(negative), "run/checkpoint.json: expected an integer of at least 0 for checkpoint key `evaluations`");
+  EXPECT_EQ(error_of(negative), "run/checkpoint.json#/evaluations: expected an integer from 0 to 9223372036854775807, found -3");
   std::string bad_design = good;
   bad_design.replace(bad_design.find("fixedBase"), 9, "(fixedBase");
   // keys come in alphabetical order: pending before population
-  EXPECT_EQ(error_of(bad_design), "run/checkpoint.json: pending[0]:1:1: expected `)` to close this list, found end of file");
+  EXPECT_EQ(error_of(bad_design), "run/checkpoint.json#/pending/0/configuration:1:1: expected `)` to close this list, found end of file");
 }
 
 }  // namespace

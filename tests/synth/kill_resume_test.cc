@@ -14,6 +14,7 @@
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
+#include "d2k/io/safe_file.h"
 #include "d2k/synth/checkpoint.h"
 
 namespace d2k {
@@ -160,7 +161,7 @@ TEST(KillAndResume, ResumedRunsEndWithTheUninterruptedRunsFiles) {
     EXPECT_GE(kills, 1) << "the run ended before the kill: the trial tested nothing";
     for (const char* f : kFiles) EXPECT_EQ(read_text_file((dir / f).string()), read_text_file((whole / f).string())) << f;
     for (const auto& e : fs::recursive_directory_iterator(dir))
-      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+      EXPECT_FALSE(temporary_target(e.path().filename().string())) << e.path();
   }
   fs::remove_all(base);
 }

@@ -64,7 +64,7 @@ TEST(ModuleDB, MalformedCorpus) {
 }
 
 TEST(ModuleDB, RefusesMissingAndOversizedFiles) {
-  EXPECT_EQ(error_of([] { read_module_db("/nonexistent/db.l"); }), "/nonexistent/db.l: cannot open file for reading");
+  EXPECT_EQ(error_of([] { read_module_db("/nonexistent/db.l"); }), "/nonexistent/db.l: cannot open file for reading: No such file or directory");
   const std::string big(kMaxModuleDBFileBytes + 1, ' ');
   EXPECT_EQ(error_of([&] { parse_module_db(big, "big.l"); }),
             "big.l: expected a module database of at most 1048576 bytes, found 1048577 bytes");

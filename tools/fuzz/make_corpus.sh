@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/build-fuzz/seeds}
 tutorial=${D2K_TUTORIAL:-$root/../shared/reference/darwin2k-tutorial.txt}
-targets=(pfile component_db configuration population path_file polyhedra_file module_db robot task)
+targets=(pfile component_db configuration population path_file polyhedra_file module_db robot task checkpoint pm_settings)
 
 # copies the files matching the globs (relative to the repo) into OUT/target, each named by
 # its path so that seeds from different folders do not collide
@@ -37,6 +37,8 @@ add polyhedra_file 'tests/data/polyhedra/**/*.txt' 'tests/data/fuzz_task/*.poly'
 add module_db 'tests/data/synth/**/*.l' 'tasks/**/*.l'
 add robot 'tests/data/config/**/*.l' 'tests/data/synth/**/*.l' 'tasks/**/*.l'
 add task 'tests/data/fuzz_task/*.p' 'tests/data/pfile/pathEval.p' 'tasks/**/*.p'
+add checkpoint 'tests/data/checkpoint/*.json'
+add pm_settings 'tests/data/synth_pm/**/*.p' 'tasks/**/pm.p' 'tests/data/*/pm.p'
 for t in "${targets[@]}"; do
   add "$t" "tests/data/fuzz_regressions/$t/*"
 done

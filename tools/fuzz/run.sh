@@ -9,9 +9,10 @@
 # .ci/run passes -DD2K_SANITIZE=ON -DD2K_BUILD_TESTS=ON to build the sanitized test suite in the
 # same tree.
 # Usage: tools/fuzz/run.sh SECONDS [TARGET...]   (targets: pfile component_db configuration
-#        population path_file polyhedra_file module_db robot task; default all)
+#        population path_file polyhedra_file module_db robot task checkpoint pm_settings;
+#        default all)
 set -uo pipefail
-all=(pfile component_db configuration population path_file polyhedra_file module_db robot task)
+all=(pfile component_db configuration population path_file polyhedra_file module_db robot task checkpoint pm_settings)
 if [[ $# -lt 1 || ! $1 =~ ^[0-9]+$ || $1 -lt 1 ]]; then
   echo "usage: $0 SECONDS [TARGET...]   (targets: ${all[*]})" >&2
   exit 2
@@ -34,7 +35,8 @@ build=${D2K_FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${D2K_FUZZ_JOBS:-$(nproc)}
 # longest input per format: a few times the largest real file of that kind
 declare -A max_len=([pfile]=8192 [component_db]=32768 [configuration]=8192 [population]=16384
-  [path_file]=4096 [polyhedra_file]=8192 [module_db]=8192 [robot]=8192 [task]=8192)
+  [path_file]=4096 [polyhedra_file]=8192 [module_db]=8192 [robot]=8192 [task]=8192
+  [checkpoint]=16384 [pm_settings]=8192)
 
 start=$SECONDS
 # -O1 without NDEBUG: asserts stay on; line tables (not full debug info, which doubles the

@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+// write_file_atomically lived here; its callers still find it through this header
+#include "d2k/io/safe_file.h"
+
 namespace d2k {
 
 // a place in a text file; line and column count from 1 (0 = not known)
@@ -38,13 +41,10 @@ std::string quoted(const std::string& text);
 // largest file read_text_file reads unless told otherwise, in bytes
 constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{256} << 20;
 
-// reads a whole file, in chunks, so that a device or pipe without a size (a p-file naming
-// /dev/zero) cannot exhaust memory; a regular file larger than max_bytes is refused unread
-// @throws InputError naming the file when it cannot be read or holds more than max_bytes
+// reads a whole regular file; a device, FIFO or folder (a p-file naming /dev/zero) is refused
+// unread, and so is a file larger than max_bytes (one that grows while read, at the limit)
+// @throws InputError naming the file (and the OS's reason) when it cannot be read, is not a
+// regular file or holds more than max_bytes; an empty name is named as such
 std::string read_text_file(const std::string& path, std::uintmax_t max_bytes = kMaxTextFileBytes);
-
-// writes a file atomically (temp file in the same folder, then rename);
-// throws std::runtime_error on failure
-void write_file_atomically(const std::string& path, const std::string& contents);
 
 }  // namespace d2k

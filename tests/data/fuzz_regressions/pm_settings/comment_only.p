@@ -1,0 +1,1 @@
+// an empty pm p-file: the first required variable is named

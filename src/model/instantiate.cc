@@ -37,6 +37,10 @@ void mirror(ModuleGeometry& g) {
   }
   for (auto& c : g.connectors) c.frame = mirrored(c.frame);
   for (auto& t : g.tools) t.frame = mirrored(t.frame);
+  for (auto& b : g.beams) {
+    b.a = kMirror * b.a;
+    b.b = kMirror * b.b;
+  }
 }
 
 // rotation about z by `deg` degrees, then a half turn about x so the connectors face each other
@@ -207,7 +211,10 @@ class Builder {
       const Connector& c = g.connectors[a.parent_connector];
       const Pose world_conn = module_world * c.frame;
       const bool child_mirrored = a.handedness == Handedness::Inherit ? p.mirrored : a.handedness == Handedness::Right;
-      stack.push_back({a.child_module, inst, body_of[c.part], world_conn * mating(a.twist.value()), a.child_connector,
+      // S Rz(t) Rx(180) S = Rz(-t) Rx(180): a mirrored child turns the other way, so that it is
+      // the reflection of the unmirrored one through the parent connector's x-z plane
+      const double twist = child_mirrored ? -a.twist.value() : a.twist.value();
+      stack.push_back({a.child_module, inst, body_of[c.part], world_conn * mating(twist), a.child_connector,
                        child_mirrored});
     }
   }

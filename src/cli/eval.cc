@@ -16,6 +16,9 @@
 namespace d2k::cli {
 namespace {
 
+constexpr MetricMode kModes[] = {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms,
+                                 MetricMode::Integral};
+
 double number_option(const Options& o, const std::string& name, double fallback) {
   if (!o.values.count(name)) return fallback;
   try {
@@ -32,11 +35,14 @@ nlohmann::json metrics_json(const Evaluation& e) {
   for (const auto& info : metric_infos()) {
     const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
     nlohmann::json m = {{"unit", info.unit}};
+    if (info.per_step) {
+      // each mode its own unit: MIN..RMS are in the samples' unit, INTEGRAL in unit x s
+      for (MetricMode mode : kModes) m["units"][to_string(mode)] = unit_of(info, mode);
+    }
     if (!e.ok()) {
       m["value"] = nullptr;
     } else if (info.per_step) {
-      for (MetricMode mode : {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms, MetricMode::Integral})
-        m[to_string(mode)] = s.collapse(mode);
+      for (MetricMode mode : kModes) m[to_string(mode)] = s.collapse(mode);
     } else {
       m["value"] = s.collapse(MetricMode::None);
     }
@@ -48,6 +54,7 @@ nlohmann::json metrics_json(const Evaluation& e) {
 void print_text(const Evaluation& e) {
   std::printf("status: %s%s%s\n", to_string(e.status), e.reason.empty() ? "" : " - ", e.reason.c_str());
   std::printf("completed: %s   simulated: %.4g s in %ld steps\n", e.completed ? "yes" : "no", e.sim_time, e.steps);
+  // the unit column is that of the value and of MIN..RMS; INTEGRAL's own unit follows it
   std::printf("%-28s %-4s %12s %12s %12s %12s %12s\n", "metric", "unit", "value/MIN", "MAX", "AVG", "RMS", "INTEGRAL");
   for (const auto& info : metric_infos()) {
     const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
@@ -55,9 +62,8 @@ void print_text(const Evaluation& e) {
     if (!e.ok()) {
       std::printf(" %12s\n", "nan");
     } else if (info.per_step) {
-      for (MetricMode mode : {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms, MetricMode::Integral})
-        std::printf(" %12.6g", s.collapse(mode));
-      std::printf("\n");
+      for (MetricMode mode : kModes) std::printf(" %12.6g", s.collapse(mode));
+      std::printf(" %s\n", info.integral_unit);
     } else {
       std::printf(" %12.6g\n", s.collapse(MetricMode::None));
     }
@@ -70,11 +76,13 @@ int run_eval(const Args& args) {
   const Options o = parse_options(args,
                                   {"--components", "--record", "--compare", "--tol-pos", "--tol-angle", "--tol-vel",
                                    "--tol-effort"},
-                                  {"--json"});
+                                  {"--json", "--strict"});
   if (o.positional.size() != 2) throw UsageError("expected TASK.p and CFG.l");
   PFile pfile = PFile::read(o.positional[0]);
   const Task task = read_task(pfile);
-  for (const auto& w : pfile.unused_warnings()) std::cerr << w << "\n";
+  if (report_unused_variables(pfile, o.has("--strict")) > 0 && o.has("--strict")) {
+    throw ReportedError("variables d2k does not read");
+  }
   const Configuration config = read_configuration(o.positional[1]);
   const ComponentDB db = read_component_db(o.get("--components", default_components_path()));
   const Design design = prepare_design(task, config, db);
@@ -90,7 +98,10 @@ int run_eval(const Args& args) {
     print_text(e);
   }
   if (o.values.count("--record")) write_file_atomically(o.get("--record"), to_csv(trace));
-  if (!e.ok()) return kFailed;
+  if (!e.ok()) {
+    std::cerr << "d2k eval: the design failed: " << e.reason << "\n";
+    return kFailed;
+  }
   if (o.values.count("--compare")) {
     const Trace golden = parse_csv(read_text_file(o.get("--compare")), o.get("--compare"));
     TraceTolerance tol;
@@ -103,6 +114,11 @@ int run_eval(const Args& args) {
       return kFailed;
     }
     std::cout << "trajectory matches " << o.get("--compare") << " (" << golden.rows.size() << " steps)\n";
+  }
+  // a task left unfinished is a negative result, as a failed design is
+  if (!e.completed) {
+    std::cerr << "d2k eval: the task was not completed: " << e.reason << "\n";
+    return kFailed;
   }
   return kOk;
 }

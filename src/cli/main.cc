@@ -8,6 +8,7 @@
 #include "options.h"
 #include "d2k/io/data_dir.h"
 #include "d2k/io/input_error.h"
+#include "d2k/io/suggest.h"
 #include <mujoco/mujoco.h>
 
 namespace d2k::cli {
@@ -15,11 +16,13 @@ namespace d2k::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"synth", "synthesize robots for a task: the population manager (default: the bundled arm task)",
-       "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget EVALUATIONS] [--quiet]\n"
+       "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget EVALUATIONS] [--quiet] [--strict]\n"
        "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
-       "  files whatever the thread count. Writes DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv,\n"
+       "  files whatever the thread count; without --seed the pm p-file's randomSeed is the seed (else 1).\n"
+       "  --strict refuses p-file variables d2k does not read (a misspelt one only warns otherwise).\n"
+       "  Writes DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv,\n"
        "  DIR/pm.p (a copy of PM.p) and the feasibly-optimal designs as .l and MJCF in DIR/optimal/\n"
        "  (default DIR: out). `d2k report DIR` makes a page of the run.\n"
        "  After every batch DIR/checkpoint.json holds the run's state: --resume continues a run that\n"
@@ -64,13 +67,14 @@ const std::vector<Command>& commands() {
        "  Renders offscreen; on a machine without a display run it under `xvfb-run -a`.\n",
        run_render},
       {"eval", "evaluate a configuration on a task: every metric, trajectory recording and regression check",
-       "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--record TRAJ.csv]\n"
+       "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--strict] [--record TRAJ.csv]\n"
        "                [--compare GOLDEN.csv [--tol-pos M] [--tol-angle RAD] [--tol-vel V] [--tol-effort REL]]\n"
        "  Simulates the design on the evaluator p-file's task (the tutorial's evStandalone) and\n"
        "  prints every metric. --record writes one CSV row per step (time, joint positions and\n"
        "  velocities, actuator efforts, tool and target poses, errors). --compare checks the run\n"
        "  against a recorded trajectory and exits 1 naming the first time and column that deviate.\n"
-       "  Exit status 1 also when the design fails in simulation.\n",
+       "  Exit status 1 also when the design fails in simulation or does not complete the task (the\n"
+       "  reason on stderr). --strict makes p-file variables d2k does not read errors (exit 2).\n",
        run_eval},
       {"modules", "list the module types and their parameters",
        "usage: d2k modules [--markdown]\n"
@@ -117,6 +121,8 @@ int main(int argc, char** argv) {
     }
     try {
       return c.run(rest);
+    } catch (const ReportedError&) {
+      return kBadInput;
     } catch (const UsageError& e) {
       std::cerr << "d2k " << c.name << ": " << e.what() << "\n" << c.usage;
       return kBadInput;
@@ -128,6 +134,8 @@ int main(int argc, char** argv) {
       return kFailed;
     }
   }
-  std::cerr << "d2k: unknown command `" << args[0] << "` (see d2k --help)\n";
+  std::vector<std::string> names;
+  for (const auto& c : commands()) names.push_back(c.name);
+  std::cerr << "d2k: unknown command `" << args[0] << "`" << d2k::did_you_mean(args[0], names) << " (see d2k --help)\n";
   return kBadInput;
 }

@@ -1,5 +1,9 @@
 #include "options.h"
 
+#include <iostream>
+
+#include "d2k/io/suggest.h"
+
 namespace d2k::cli {
 
 std::string Options::get(const std::string& name, const std::string& fallback) const {
@@ -31,10 +35,25 @@ Options parse_options(const Args& args, const std::set<std::string>& with_value,
     } else if (flags.count(name) && !inline_value) {
       o.flags.insert(name);
     } else {
-      throw UsageError("unknown option " + a);
+      std::vector<std::string> known(with_value.begin(), with_value.end());
+      known.insert(known.end(), flags.begin(), flags.end());
+      known.push_back("--help");
+      throw UsageError("unknown option " + a + did_you_mean(name, known));
     }
   }
   return o;
+}
+
+int report_unused_variables(const PFile& p, bool strict) {
+  int unknown = 0;
+  for (const PFile::Unused& u : p.unused_variables()) {
+    unknown += u.unknown();
+    std::string line = PFile::describe_unused(u);
+    // --strict: the same line, as an error
+    if (strict && u.unknown()) line.replace(line.find(": warning: "), 11, ": error: ");
+    std::cerr << line << "\n";
+  }
+  return unknown;
 }
 
 }  // namespace d2k::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "d2k/io/pfile.h"
 
 namespace d2k::cli {
 
@@ -28,5 +29,14 @@ Options parse_options(const Args& args, const std::set<std::string>& with_value,
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// bad input whose messages are already on stderr: exit status 2, nothing more printed
+struct ReportedError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// prints one line per variable of p no reader asked for (after the readers ran): warnings and
+// Darwin2K notes, or with strict the unknown ones as errors; returns how many were unknown
+int report_unused_variables(const PFile& p, bool strict);
 
 }  // namespace d2k::cli

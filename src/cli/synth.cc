@@ -4,6 +4,10 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "d2k/io/pfile.h"
+#include "d2k/sim/task.h"
+#include "d2k/synth/filters.h"
+#include "d2k/synth/pm_settings.h"
 #include "d2k/synth/synthesizer.h"
 #include "options.h"
 
@@ -21,10 +25,25 @@ long long integer_option(const Options& o, const std::string& name, long long fa
   throw UsageError("expected an integer of at least " + std::to_string(lo) + " for " + name + ", found " + o.get(name));
 }
 
+// the pm p-file's settings as the run reads them; with strict, the pm and evaluator p-files
+// are also read as the run reads them and a variable no reader asks for stops the run
+PmSettings read_pm(const std::string& pm, bool strict) {
+  PFile p = PFile::read(pm);
+  const PmSettings s = read_pm_settings(p);
+  if (!strict) return s;
+  make_cfg_filters(s.filters, p);
+  PFile task = PFile::read(s.eval_param_file);
+  read_task(task);
+  const int unknown = report_unused_variables(p, true) + report_unused_variables(task, true);
+  if (unknown > 0) throw ReportedError("variables d2k does not read");
+  return s;
+}
+
 }  // namespace
 
 int run_synth(const Args& args) {
-  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget"}, {"--quiet", "--resume"});
+  const Options o =
+      parse_options(args, {"--threads", "--seed", "--out", "--budget"}, {"--quiet", "--resume", "--strict"});
   if (o.positional.size() > 1) throw UsageError("expected at most one pm p-file");
   const bool resume = o.has("--resume");
   if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget"))) {
@@ -33,7 +52,9 @@ int run_synth(const Args& args) {
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
   so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0));
-  so.seed = static_cast<std::uint64_t>(integer_option(o, "--seed", 1, 0));
+  // the seed: --seed, else the pm p-file's randomSeed, else 1 (a resumed run keeps its own)
+  const int pm_seed = resume ? -1 : read_pm(pm, o.has("--strict")).random_seed;
+  so.seed = static_cast<std::uint64_t>(integer_option(o, "--seed", pm_seed >= 0 ? pm_seed : 1, 0));
   so.out_dir = o.get("--out", "out");
   if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1));
   so.progress = !o.has("--quiet");

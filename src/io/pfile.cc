@@ -1,5 +1,6 @@
 #include "d2k/io/pfile.h"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <climits>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "d2k/io/lexer.h"
+#include "d2k/io/suggest.h"
 
 namespace d2k {
 namespace {
@@ -71,6 +73,31 @@ Parsed to_int(const std::string& s, int& out) {
 // "in context #ctx" or "in the global context"
 std::string in_context(const std::string& ctx) {
   return ctx.empty() ? "in the global context" : "in context #" + ctx;
+}
+
+// variables Darwin2K's programs read that d2k has no use for, and what Darwin2K does with them
+// (tutorial 2.3 displayCfg, 5.1 evaluator, 5.2 collisionDetector); they get a note, not a warning
+std::string darwin2k_only_use(const std::string& name) {
+  static const std::map<std::string, std::string> uses = {
+      {"verboseLevel", "the amount of text output"},
+      {"constraintVerboseLevel", "text output of constrained dynamics"},
+      {"patchVerboseLevel", "text output of terrain contact patches"},
+      {"intersectVerboseLevel", "text output of polyhedron intersection"},
+      {"cfgVerboseLevel", "text output of configuration code"},
+      {"cfgDynamicVerboseLevel", "text output of dynamic simulation"},
+      {"bombOnError", "a core dump on the first error, for debugging"},
+      {"startPaused", "starting the simulation display paused; d2k simulates without a display"},
+      {"createITris", "triangles for Darwin2K's polyhedron intersection; MuJoCo finds the contacts"},
+      {"patchAverageNormals", "terrain contact patches, which d2k does not model"},
+      {"lowDetailDisplay", "displayCfg's level of detail; d2k render draws MuJoCo's geometry"},
+      {"lowDetailTubeNumSides", "facets of cylinders in Darwin2K's display"},
+      {"displayWorldAxes", "displayCfg's coordinate axes"},
+      {"displayFreeAxes", "displayCfg's coordinate axes"},
+      {"displayPartAxes", "displayCfg's coordinate axes"},
+      {"displayUsedAxes", "displayCfg's coordinate axes"},
+  };
+  auto it = uses.find(name);
+  return it == uses.end() ? "" : it->second;
 }
 
 // "in #ctx" or "in the global context"
@@ -324,6 +351,9 @@ std::vector<std::string> PFile::contexts() const {
 }
 
 const PFile::Variable* PFile::find(const std::string& ctx, const std::string& name) const {
+  // what the readers ask for is what the file may hold: the names "did you mean" offers
+  std::vector<std::string>& asked = asked_[ctx];
+  if (std::find(asked.begin(), asked.end(), name) == asked.end()) asked.push_back(name);
   auto c = context_index_.find(ctx);
   if (c == context_index_.end()) return nullptr;
   auto v = contexts_[c->second].vars.find(name);
@@ -539,13 +569,35 @@ void PFile::set_override(const std::string& ctx, const std::string& name, double
   overrides_[{ctx, name}] = value;
 }
 
-std::vector<std::string> PFile::unused_warnings() const {
-  std::vector<std::string> warnings;
+std::vector<PFile::Unused> PFile::unused_variables() const {
+  std::vector<Unused> out;
   for (const Variable& v : variables_) {
     if (v.used) continue;
-    warnings.push_back(at(v.line, v.column).str() + ": warning: variable " + d2k::quoted(v.name) + " " +
-                       in_short(contexts_[v.context].name) + " was never read (misspelt?)");
+    Unused u;
+    u.where = at(v.line, v.column);
+    u.name = v.name;
+    u.context = contexts_[v.context].name;
+    u.darwin2k_use = darwin2k_only_use(v.name);
+    // the nearest name a reader asked for in the same context (not in others: a variable a
+    // switch leaves unread would be sent to a section it does not belong in)
+    auto asked = asked_.find(u.context);
+    if (asked != asked_.end()) u.suggestion = closest_name(v.name, asked->second);
+    out.push_back(u);
   }
+  return out;
+}
+
+std::string PFile::describe_unused(const Unused& u) {
+  const std::string head = u.where.str() + (u.unknown() ? ": warning: variable " : ": note: variable ") +
+                           d2k::quoted(u.name) + " " + in_short(u.context);
+  if (!u.unknown()) return head + " is a Darwin2K setting d2k does not use (" + u.darwin2k_use + ")";
+  if (!u.suggestion.empty()) return head + " was never read (did you mean " + d2k::quoted(u.suggestion) + "?)";
+  return head + " was never read (misspelt?)";
+}
+
+std::vector<std::string> PFile::unused_warnings() const {
+  std::vector<std::string> warnings;
+  for (const Unused& u : unused_variables()) warnings.push_back(describe_unused(u));
   return warnings;
 }
 

@@ -77,7 +77,7 @@ PlotAxis axis(const std::string& label, const std::string& unit) {
 struct MetricColumn {
   MetricSpec spec;
   std::string column;  // as in evaluations.csv: name or name.MODE
-  std::string unit;    // metric_infos() unit
+  std::string unit;    // of the metric in its mode (unit_of: energyMetric.MAX in W, .INTEGRAL in J)
   int group = 0;       // requirement group
   bool higher_better() const { return spec.scale > 0; }
   PlotAxis axis() const { return d2k::axis(column, unit); }
@@ -113,7 +113,7 @@ std::vector<MetricColumn> metric_columns(const PmSettings& s, const RunLog& log,
     c.spec = s.metrics[i];
     c.column = c.spec.name + (c.spec.mode == MetricMode::None ? "" : std::string(".") + to_string(c.spec.mode));
     const MetricInfo* info = find_metric(c.spec.name);
-    c.unit = info ? info->unit : "";
+    c.unit = info ? unit_of(*info, c.spec.mode) : "";
     c.group = groups[i];
     if (i >= log.metrics.size() || log.metrics[i] != c.column) {
       throw InputError({log_file, 1, 0}, "expected metric column " + d2k::quoted(c.column) + " of the pm p-file, found " +

@@ -8,35 +8,36 @@ namespace d2k {
 const std::array<MetricInfo, kNumMetrics>& metric_infos() {
   static const std::array<MetricInfo, kNumMetrics> all = {{
       {MetricId::PathCompletion, "pathCompletionMetric", "-",
-       "share of the task's paths completed, 0..1 (paths weighted equally)", false, MetricMode::None},
+       "share of the task's paths completed, 0..1 (paths weighted equally)", false, MetricMode::None, ""},
       {MetricId::PathError, "pathErrorMetric", "m",
-       "cross-track error: distance from each tool control point to its path", true, MetricMode::Max},
+       "cross-track error: distance from each tool control point to its path", true, MetricMode::Max, "m s"},
       {MetricId::OrientationError, "orientationErrorMetric", "rad",
-       "angle between each tool's orientation and its path's goal orientation", true, MetricMode::Max},
+       "angle between each tool's orientation and its path's goal orientation", true, MetricMode::Max, "rad s"},
       {MetricId::ActuatorSaturation, "actuatorSaturationMetric", "-",
        "largest ratio of needed to peak available torque or force over the actuators (> 1: cannot)", true,
-       MetricMode::Max},
+       MetricMode::Max, "s"},
       {MetricId::ContinuousSaturation, "continuousSaturationMetric", "-",
        "largest ratio of needed torque or force to the actuator's continuous rating (RMS: thermal load)", true,
-       MetricMode::Rms},
-      {MetricId::Mass, "massMetric", "kg", "total mass of the robot", false, MetricMode::None},
-      {MetricId::Energy, "energyMetric", "J",
+       MetricMode::Rms, "s"},
+      {MetricId::Mass, "massMetric", "kg", "total mass of the robot", false, MetricMode::None, ""},
+      // samples are power: MIN, MAX, AVG and RMS in W, the INTEGRAL (the energy) in J
+      {MetricId::Energy, "energyMetric", "W",
        "mechanical energy delivered by the actuators: the integral of sum |torque x speed|", true,
-       MetricMode::Integral},
+       MetricMode::Integral, "J"},
       {MetricId::Power, "powerMetric", "W", "mechanical power of the actuators, sum |torque x speed|", true,
-       MetricMode::Max},
+       MetricMode::Max, "J"},
       {MetricId::Time, "timeMetric", "s", "simulated time until the task was completed or given up", false,
-       MetricMode::None},
+       MetricMode::None, ""},
       {MetricId::Collision, "collisionMetric", "-",
        "number of steps with a collision (self-collisions per checkSelfCollisions, obstacles, floor)", false,
-       MetricMode::None},
+       MetricMode::None, ""},
       {MetricId::JointLimit, "jointLimitMetric", "-", "number of steps with a joint at or past a limit", false,
-       MetricMode::None},
+       MetricMode::None, ""},
       {MetricId::LinkDeflection, "linkDeflectionMetric", "m",
        "tool deflection from bending of the links (cantilever beams under the weight they carry)", true,
-       MetricMode::Max},
+       MetricMode::Max, "m s"},
       {MetricId::Dof, "dofMetric", "-", "degrees of freedom (sum of the modules' numDOFs)", false,
-       MetricMode::None},
+       MetricMode::None, ""},
   }};
   return all;
 }
@@ -45,6 +46,10 @@ const MetricInfo* find_metric(const std::string& name) {
   for (const auto& m : metric_infos())
     if (name == m.name) return &m;
   return nullptr;
+}
+
+const char* unit_of(const MetricInfo& info, MetricMode mode) {
+  return mode == MetricMode::Integral ? info.integral_unit : info.unit;
 }
 
 const char* to_string(MetricMode m) {

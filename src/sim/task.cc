@@ -10,6 +10,7 @@
 #include <map>
 
 #include "d2k/io/path_file.h"
+#include "d2k/io/suggest.h"
 
 namespace d2k {
 namespace {
@@ -129,7 +130,7 @@ void read_collisions(const PFile& p, const std::string& ctx, Task& t) {
     fail_at(p, ctx, "checkSelfCollisions", "expected checkSelfCollisions 0 (all), 1 (ignore joints) or 2 (none)");
   }
   c.check_joint_limits = p.get_flag(ctx, "checkJointLimits", false);
-  p.get_int(ctx, "createITris", 0);
+  c.label = p.get_string(ctx, "label", "");
   if (!p.get_flag(ctx, "addCfgLinks", true)) {
     fail_at(p, ctx, "addCfgLinks", "expected addCfgLinks = 1: the robot's links are always checked");
   }
@@ -141,7 +142,6 @@ void read_collisions(const PFile& p, const std::string& ctx, Task& t) {
 void read_component(const PFile& p, int n, Task& t, bool& have_solver, bool& have_controller) {
   const std::string ctx = "evComponent" + std::to_string(n);
   if (!p.get_flag(ctx, "enabled", true)) return;
-  p.get_int(ctx, "verboseLevel", 1);
   const std::string cls = p.get_string(ctx, "class");
   if (cls == "path" || cls == "relativePath") {
     read_path(p, ctx, cls == "relativePath", t);
@@ -159,7 +159,7 @@ void read_component(const PFile& p, int n, Task& t, bool& have_solver, bool& hav
     t.sri.do_gradient_descent = p.get_int(ctx, "doGradientDescent", t.sri.do_gradient_descent);
     t.stuck_time = positive(p, ctx, "stuckTime", t.stuck_time);
     check_steps(p, ctx, "stuckTime", t.stuck_time, t.dt);
-    p.get_string(ctx, "label", "");
+    t.sri_label = p.get_string(ctx, "label", "");
   } else if (cls == "pidController") {
     t.pid.kp = positive(p, ctx, "kp", t.pid.kp);
     t.pid.kd = positive(p, ctx, "kd", t.pid.kd);
@@ -176,8 +176,16 @@ void read_component(const PFile& p, int n, Task& t, bool& have_solver, bool& hav
   } else {
     fail_at(p, ctx, "class",
             "expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
-            "pidController, rungeKutta4, DEsolver), found " + d2k::quoted(cls));
+            "pidController, rungeKutta4, DEsolver), found " + d2k::quoted(cls) +
+                did_you_mean(cls, {"path", "relativePath", "payload", "collisionDetector", "sriController",
+                                   "pidController", "rungeKutta4", "DEsolver"}));
   }
+}
+
+// a task parameter for the sriController names its label (tutorial: taskParamComponentLabel),
+// or, as d2k has always accepted, the words sriController or controller
+bool is_sri_label(const Task& t, const std::string& label) {
+  return (!t.sri_label.empty() && label == t.sri_label) || label == "sriController" || label == "controller";
 }
 
 // task parameter variables each component class accepts
@@ -238,8 +246,6 @@ Task read_task(const PFile& p) {
   check_steps(p, ev, "simTimeout", t.sim_timeout, t.dt);
   t.max_realtime = positive(p, ev, "maxRealtime", t.max_realtime);
   t.random_seed = p.get_int(ev, "randomSeed", 0);
-  p.get_int(ev, "verboseLevel", 1);
-  p.get_int(ev, "startPaused", 0);
   const int ntp = p.get_int(ev, "numTaskParams", 0);
   if (ntp < 0 || ntp > 1000) fail_at(p, ev, "numTaskParams", "expected numTaskParams in 0..1000");
   for (int i = 0; i < ntp; ++i) {
@@ -297,10 +303,15 @@ Task read_task(const PFile& p) {
       for (const auto& path : t.paths)
         if (path.label == b.component) cls = "path";
       if (t.payload(b.component)) cls = "payload";
-      if (b.component == "sriController" || b.component == "controller") cls = "sriController";
+      if (is_sri_label(t, b.component)) cls = "sriController";
       if (cls.empty()) {
+        const bool detector = t.collisions.enabled && b.component == t.collisions.label;
         fail_at(p, ev, "taskParamComponentLabel" + std::to_string(i),
-                "expected the label of a path, payload or `sriController`, found " + d2k::quoted(b.component));
+                detector ? "expected the label of a component that takes task parameters (the collisionDetector " +
+                               d2k::quoted(b.component) + " takes none)"
+                         : "expected the label of a path, payload or sriController" +
+                               (t.sri_label.empty() ? std::string() : " (" + d2k::quoted(t.sri_label) + ")") +
+                               ", found " + d2k::quoted(b.component));
       }
     }
     const auto& vars = settable().at(cls);
@@ -338,7 +349,7 @@ Task apply_task_params(const Task& task, const std::vector<Parameter>& values, c
       else if (n == "originOrientationJ") origin_q.y() = v, origin_q_set = true;
       else if (n == "originOrientationK") origin_q.z() = v, origin_q_set = true;
       else done = false;
-    } else if (b.component == "sriController" || b.component == "controller") {
+    } else if (is_sri_label(t, b.component)) {
       if (n == "mu") t.sri.mu = v;
       else if (n == "lambda0") t.sri.lambda0 = v;
       else if (n == "ignoreLimitThresh") t.sri.ignore_limit_thresh = v;

@@ -229,6 +229,8 @@ void read_filters(const PFile& p, PmSettings& s) {
 PmSettings read_pm_settings(const PFile& p) {
   PmSettings s;
   read_general(p, s);
+  // tutorial: "used as the argument to srand48()"; here the run seed, as --seed is
+  s.random_seed = p.has(kGlobal, "randomSeed") ? int_in(p, kGlobal, "randomSeed", 0, 0) : -1;
   read_logging(p, s);
   read_operators(p, s.operators);
   read_metrics(p, s);

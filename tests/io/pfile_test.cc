@@ -46,14 +46,33 @@ TEST(PFile, WarnsAboutEveryVariableNoLookupAskedFor) {
   p.get_double("synIvDisplay", "backgroundR");
   EXPECT_TRUE(p.has("synIvDisplay", "backgroundG"));  // has() counts as reading
   const std::string f = data("disp.p");
+  const std::string darwin2k = " in the global context is a Darwin2K setting d2k does not use (";
   EXPECT_EQ(p.unused_warnings(),
-            (Strings{f + ":2:5: warning: variable `displayWorldAxes` in the global context was never read (misspelt?)",
-                     f + ":3:5: warning: variable `displayFreeAxes` in the global context was never read (misspelt?)",
-                     f + ":4:5: warning: variable `displayPartAxes` in the global context was never read (misspelt?)",
-                     f + ":5:5: warning: variable `displayUsedAxes` in the global context was never read (misspelt?)",
-                     f + ":6:5: warning: variable `lowDetailTubeNumSides` in the global context was never read "
-                         "(misspelt?)",
-                     f + ":11:7: warning: variable `backgroundB` in #synIvDisplay was never read (misspelt?)"}));
+            (Strings{f + ":2:5: note: variable `displayWorldAxes`" + darwin2k + "displayCfg's coordinate axes)",
+                     f + ":3:5: note: variable `displayFreeAxes`" + darwin2k + "displayCfg's coordinate axes)",
+                     f + ":4:5: note: variable `displayPartAxes`" + darwin2k + "displayCfg's coordinate axes)",
+                     f + ":5:5: note: variable `displayUsedAxes`" + darwin2k + "displayCfg's coordinate axes)",
+                     f + ":6:5: note: variable `lowDetailTubeNumSides`" + darwin2k +
+                         "facets of cylinders in Darwin2K's display)",
+                     // the nearest of the names asked for in its context (a tie: the first asked)
+                     f + ":11:7: warning: variable `backgroundB` in #synIvDisplay was never read (did you mean "
+                         "`backgroundR`?)"}));
+  EXPECT_FALSE(p.unused_variables()[4].unknown());
+  EXPECT_TRUE(p.unused_variables().back().unknown());
+}
+
+// a slip names the variable the readers asked for in its context; a name near nothing asked
+// for there is only "misspelt?", even when another context asked for it
+TEST(PFile, UnusedVariablesNameWhatTheReadersAskedFor) {
+  PFile p = PFile::parse("int popSze = 3;\nint numMetrics = 1;\nint zzz = 1;\n#metric0\nint popSize = 4;\n", "pm.p");
+  EXPECT_EQ(p.get_int("", "popSize", 100), 100);
+  p.get_int("", "numMetrics");
+  p.get_string("metric0", "name", "");
+  EXPECT_EQ(p.unused_warnings(),
+            (Strings{"pm.p:1:5: warning: variable `popSze` in the global context was never read (did you mean "
+                     "`popSize`?)",
+                     "pm.p:3:5: warning: variable `zzz` in the global context was never read (misspelt?)",
+                     "pm.p:5:5: warning: variable `popSize` in #metric0 was never read (misspelt?)"}));
 }
 
 TEST(PFile, ReadsTheSection5_1Example) {
@@ -309,10 +328,11 @@ TEST(PFile, AMisspeltVariableDoesNotPassSilently) {
   EXPECT_EQ(p.get_double("evComponent1", "mu", 0.1), 0.2);
   // the lookup falls back to its default...
   EXPECT_TRUE(p.get_flag("evComponent1", "doGradientDescent", true));
-  // ...but the misspelt variable is reported
+  // ...but the misspelt variable is reported, with the name the lookup asked for
   EXPECT_EQ(p.unused_warnings(),
             (Strings{"sri.p:2:6: warning: variable `class` in #evComponent1 was never read (misspelt?)",
-                     "sri.p:4:5: warning: variable `doGradientDesent` in #evComponent1 was never read (misspelt?)"}));
+                     "sri.p:4:5: warning: variable `doGradientDesent` in #evComponent1 was never read (did you "
+                     "mean `doGradientDescent`?)"}));
 }
 
 TEST(PFile, ConditionalRequiredVariables) {

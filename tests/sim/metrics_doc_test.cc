@@ -3,12 +3,26 @@
 #include "d2k/io/input_error.h"
 #include "d2k/sim/metrics.h"
 
-// docs/metrics.md lists every registered metric by class name
+// docs/metrics.md lists every registered metric by class name, with the unit of its value
+// (and of MIN, MAX, AVG, RMS) and, for a sampled one, the unit of its INTEGRAL
 TEST(MetricsDoc, ListsEveryMetric) {
   const std::string doc = d2k::read_text_file(D2K_SOURCE_DIR "/docs/metrics.md");
   for (const auto& m : d2k::metric_infos()) {
-    EXPECT_NE(doc.find(std::string("| `") + m.name + "` | " + m.unit + " |"), std::string::npos) << m.name;
+    const std::string integral = m.per_step ? m.integral_unit : "-";
+    EXPECT_NE(doc.find(std::string("| `") + m.name + "` | " + m.unit + " | " + integral + " |"), std::string::npos)
+        << m.name;
   }
+}
+
+// INTEGRAL is in the samples' unit times seconds; the other modes in the samples' unit
+TEST(Metrics, EachModeHasItsUnit) {
+  const d2k::MetricInfo& energy = *d2k::find_metric("energyMetric");
+  for (auto mode : {d2k::MetricMode::Min, d2k::MetricMode::Max, d2k::MetricMode::Avg, d2k::MetricMode::Rms})
+    EXPECT_STREQ(d2k::unit_of(energy, mode), "W");
+  EXPECT_STREQ(d2k::unit_of(energy, d2k::MetricMode::Integral), "J");
+  EXPECT_STREQ(d2k::unit_of(*d2k::find_metric("linkDeflectionMetric"), d2k::MetricMode::Integral), "m s");
+  EXPECT_STREQ(d2k::unit_of(*d2k::find_metric("massMetric"), d2k::MetricMode::None), "kg");
+  for (const auto& m : d2k::metric_infos()) EXPECT_EQ(m.per_step, *m.integral_unit != 0) << m.name;
 }
 
 TEST(Metrics, ModesCollapseSamples) {

@@ -94,9 +94,24 @@ class PFile {
   // (task parameters); int lookups round it to the nearest integer. value must be finite.
   void set_override(const std::string& ctx, const std::string& name, double value);
 
-  // "file:line:col: warning: variable `x` in #ctx was never read (misspelt?)" for every
-  // variable no lookup has asked for, in file order
+  // a variable no lookup has asked for
+  struct Unused {
+    SourceLocation where;      // of its name
+    std::string name;
+    std::string context;
+    std::string suggestion;    // the nearest name lookups asked for in its context; "" if none is near
+    std::string darwin2k_use;  // what Darwin2K reads it for, when d2k knowingly does without; else ""
+    // neither a slip d2k can place nor a Darwin2K setting: what --strict refuses
+    bool unknown() const { return darwin2k_use.empty(); }
+  };
+  // every variable no lookup has asked for, in file order
+  std::vector<Unused> unused_variables() const;
+  // unused_variables() as lines: "file:line:col: warning: variable `popSze` in the global context
+  // was never read (did you mean `popSize`?)", "(misspelt?)" when nothing is near, or
+  // "file:line:col: note: variable `verboseLevel` ... is a Darwin2K setting d2k does not use (...)"
   std::vector<std::string> unused_warnings() const;
+  // one line of unused_warnings()
+  static std::string describe_unused(const Unused& u);
 
  private:
   enum class Type { Int, Float, Double, Char, CharArray, Enum };
@@ -147,6 +162,7 @@ class PFile {
   std::unordered_map<std::string, std::size_t> context_index_;  // name -> index into contexts_
   std::vector<Variable> variables_;                     // in file order
   std::map<std::pair<std::string, std::string>, double> overrides_;  // (ctx, name) -> value
+  mutable std::map<std::string, std::vector<std::string>> asked_;     // ctx -> names looked up, first ask first
 };
 
 }  // namespace d2k

@@ -33,11 +33,15 @@ enum class MetricMode { None, Min, Max, Avg, Rms, Integral };
 struct MetricInfo {
   MetricId id;
   const char* name;     // class name written in pm p-files (#metric<N> name)
-  const char* unit;
+  const char* unit;     // of one sample, so of the value and of MIN, MAX, AVG and RMS
   const char* meaning;  // one sentence for docs and `d2k eval`
   bool per_step;        // state-dependent: sampled every step, collapsed by a mode
   MetricMode natural;   // the mode `d2k eval` reports first
+  const char* integral_unit;  // of INTEGRAL, the unit x s (energyMetric: W -> J); "" when measured once
 };
+
+// the unit of the metric collapsed by mode: integral_unit for INTEGRAL, unit otherwise
+const char* unit_of(const MetricInfo& info, MetricMode mode);
 
 // every metric, in MetricId order
 const std::array<MetricInfo, kNumMetrics>& metric_infos();

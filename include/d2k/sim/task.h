@@ -46,6 +46,7 @@ struct TaskCollisions {
   int check_self = 0;             // checkSelfCollisions: 0 all, 1 ignore neighbours, 2 none
   bool check_joint_limits = false;
   std::vector<Polyhedron> obstacles;  // world frame
+  std::string label;                  // the evComponent's label (it takes no task parameters)
 };
 
 // where a task parameter goes: a variable of the evaluator or of the component with this label
@@ -76,6 +77,7 @@ struct Task {
   // evComponents
   std::string integrator = "Euler";  // from the dynamicSolver (rungeKutta4: RK4)
   SriParams sri;
+  std::string sri_label;    // the sriController's label: taskParamComponentLabel names it
   double stuck_time = 0.5;  // s, sriController stuckTime: still this long = stuck
   PidParams pid;
   std::vector<TaskPath> paths;

@@ -61,6 +61,7 @@ struct PmSettings {
   int stage_limit = 20000;                   // evaluations, stageLimit
   bool stop_at_max = false;                  // stopAtMax
   int num_task_params = 0;                   // numTaskParams
+  int random_seed = -1;                      // randomSeed, the run's seed unless --seed is given; -1: not set
   std::string eval_type;                     // evalType, the evaluator class
   std::string eval_param_file;               // evalParamFile (resolved)
   std::string component_db_filename;         // componentDBFilename (resolved)

@@ -45,10 +45,13 @@ const std::vector<Command>& commands() {
        "  from file://): python3 -m http.server -d DIR 8000, then open http://127.0.0.1:8000/.\n",
        run_view},
       {"check", "validate p-files, componentDBs, configurations and population files",
-       "usage: d2k check FILE...\n"
-       "  Reads each file with the reader its contents call for (p-file, componentDB, `.l`\n"
-       "  configuration or population) and says what it holds. Exit status 2 on the first\n"
-       "  file with an error, printed as file:line:col: message.\n",
+       "usage: d2k check FILE... [--components DB] [--strict]\n"
+       "  Reads each file with the reader its contents call for and checks what it means: a pm\n"
+       "  p-file with its metrics, filters and every file it names; an evaluator p-file as d2k eval\n"
+       "  reads it; componentDBs; module DBs (every entry built with the catalog); configurations\n"
+       "  and populations instantiated with the catalog. Says what each holds and reports every\n"
+       "  problem as file:line:col: message, going on after it; exit status 2 if there was any.\n"
+       "  --strict: p-file variables d2k does not read are problems too.\n",
        run_check},
       {"show", "what a configuration becomes: modules, bodies, joints, ratings, end effectors, mass",
        "usage: d2k show CFG.l [--components DB] [--json]\n"

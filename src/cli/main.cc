@@ -10,6 +10,7 @@
 #include "d2k/io/data_dir.h"
 #include "d2k/io/input_error.h"
 #include "d2k/io/io_error.h"
+#include "d2k/io/suggest.h"
 #include <mujoco/mujoco.h>
 
 namespace d2k::cli {
@@ -18,12 +19,15 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"synth", "synthesize robots for a task: the population manager (default: the bundled arm task)",
        "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget N] [--search ga|random] [--quiet]\n"
+       "                 [--strict]\n"
        "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
-       "  files whatever the thread count. Writes DIR/summary.json (the verdict, the feasibly-optimal\n"
-       "  designs and their metrics), DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv, DIR/pm.p (a copy\n"
-       "  of PM.p) and the feasibly-optimal designs as .l and MJCF in DIR/optimal/ (default DIR: out).\n"
+       "  files whatever the thread count; without --seed the pm p-file's randomSeed is the seed (else 1).\n"
+       "  --strict refuses p-file variables d2k does not read (a misspelt one only warns otherwise).\n"
+       "  Writes DIR/summary.json (the verdict, the feasibly-optimal designs and their metrics),\n"
+       "  DIR/pop.l, DIR/optimal.l, DIR/evaluations.csv, DIR/pm.p (a copy of PM.p) and the\n"
+       "  feasibly-optimal designs as .l and MJCF in DIR/optimal/ (default DIR: out).\n"
        "  --budget N: the run stops after exactly N evaluations (or earlier, when the pm's own stop\n"
        "  rules end it), in place of the p-file's debugLimit, above or below it.\n"
        "  --search random: the baseline; every new design drawn from the kernels (same filters,\n"
@@ -48,10 +52,13 @@ const std::vector<Command>& commands() {
        "  from file://): python3 -m http.server -d DIR 8000, then open http://127.0.0.1:8000/.\n",
        run_view},
       {"check", "validate p-files, componentDBs, configurations and population files",
-       "usage: d2k check FILE...\n"
-       "  Reads each file with the reader its contents call for (p-file, componentDB, `.l`\n"
-       "  configuration or population) and says what it holds. Exit status 2 on the first\n"
-       "  file with an error, printed as file:line:col: message.\n",
+       "usage: d2k check FILE... [--components DB] [--strict]\n"
+       "  Reads each file with the reader its contents call for and checks what it means: a pm\n"
+       "  p-file with its metrics, filters and every file it names; an evaluator p-file as d2k eval\n"
+       "  reads it; componentDBs; module DBs (every entry built with the catalog); configurations\n"
+       "  and populations instantiated with the catalog. Says what each holds and reports every\n"
+       "  problem as file:line:col: message, going on after it; exit status 2 if there was any.\n"
+       "  --strict: p-file variables d2k does not read are problems too.\n",
        run_check},
       {"show", "what a configuration becomes: modules, bodies, joints, ratings, end effectors, mass",
        "usage: d2k show CFG.l [--components DB] [--json]\n"
@@ -70,13 +77,14 @@ const std::vector<Command>& commands() {
        "  Renders offscreen; on a machine without a display run it under `xvfb-run -a`.\n",
        run_render},
       {"eval", "evaluate a configuration on a task: every metric, trajectory recording and regression check",
-       "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--record TRAJ.csv]\n"
+       "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--strict] [--record TRAJ.csv]\n"
        "                [--compare GOLDEN.csv [--tol-pos M] [--tol-angle RAD] [--tol-vel V] [--tol-effort REL]]\n"
        "  Simulates the design on the evaluator p-file's task (the tutorial's evStandalone) and\n"
        "  prints every metric. --record writes one CSV row per step (time, joint positions and\n"
        "  velocities, actuator efforts, tool and target poses, errors). --compare checks the run\n"
        "  against a recorded trajectory and exits 1 naming the first time and column that deviate.\n"
-       "  Exit status 1 also when the design fails in simulation.\n",
+       "  Exit status 1 also when the design fails in simulation or does not complete the task (the\n"
+       "  reason on stderr). --strict makes p-file variables d2k does not read errors (exit 2).\n",
        run_eval},
       {"modules", "list the module types and their parameters",
        "usage: d2k modules [--markdown]\n"
@@ -129,6 +137,8 @@ int main(int argc, char** argv) {
     }
     try {
       return c.run(rest);
+    } catch (const ReportedError&) {
+      return kBadInput;
     } catch (const UsageError& e) {
       std::cerr << "d2k " << c.name << ": " << e.what() << "\n" << c.usage;
       return kBadInput;
@@ -146,6 +156,8 @@ int main(int argc, char** argv) {
       return kFailed;
     }
   }
-  std::cerr << "d2k: unknown command `" << args[0] << "` (see d2k --help)\n";
+  std::vector<std::string> names;
+  for (const auto& c : commands()) names.push_back(c.name);
+  std::cerr << "d2k: unknown command `" << args[0] << "`" << d2k::did_you_mean(args[0], names) << " (see d2k --help)\n";
   return kBadInput;
 }

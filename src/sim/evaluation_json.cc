@@ -1,17 +1,24 @@
 #include "d2k/sim/evaluation_json.h"
 
 namespace d2k {
+namespace {
+constexpr MetricMode kModes[] = {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms,
+                                 MetricMode::Integral};
+}  // namespace
 
 nlohmann::json metrics_json(const Evaluation& e) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& info : metric_infos()) {
     const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
     nlohmann::json m = {{"unit", info.unit}};
+    if (info.per_step) {
+      // each mode its own unit: MIN..RMS are in the samples' unit, INTEGRAL in unit x s
+      for (MetricMode mode : kModes) m["units"][to_string(mode)] = unit_of(info, mode);
+    }
     if (!e.ok()) {
       m["value"] = nullptr;
     } else if (info.per_step) {
-      for (MetricMode mode : {MetricMode::Min, MetricMode::Max, MetricMode::Avg, MetricMode::Rms, MetricMode::Integral})
-        m[to_string(mode)] = s.collapse(mode);
+      for (MetricMode mode : kModes) m[to_string(mode)] = s.collapse(mode);
     } else {
       m["value"] = s.collapse(MetricMode::None);
     }

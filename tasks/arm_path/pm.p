@@ -14,8 +14,13 @@ int popSize = 40;
 int initPopSize = 160;
 int maxIndividuals = 6000;
 int stageLimit = 600;
-int minLimit = 300;
-int debugLimit = 1200;   // the default run: about a minute on two cores
+// the GA's settings, measured over seeds (docs/synthesis-quality.md): the next group starts 50
+// evaluations after the first design feasible for this one (300 spent a quarter of the old
+// budget waiting), and starts with the population it has (a fill with fresh random designs
+// cost 40 evaluations of arms that mostly cannot even complete the path)
+int minLimit = 50;
+int fillAtStartOfGroup = 0;
+int debugLimit = 3000;   // the default run: 5 to 15 s on two cores, most runs stop sooner (stageLimit)
 
 int numFilters = 2;
 int numMetrics = 5;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
@@ -70,6 +71,32 @@ TEST(Synthesizer, FindsArmsThatCompleteThePathOnMostSeeds) {
     fs::remove_all(dir);
   }
   EXPECT_GE(successes, 3);
+}
+
+// the main job, `d2k synth` on tasks/arm_path/pm.p, ends with a design that meets every
+// requirement (completion without collision or joint-limit violation, no motor past its peak).
+// Measured with tools/bench_synth_quality over seeds 1..20 (docs/synthesis-quality.md): every
+// one of seeds 1..3 succeeds; the test asks 2 of 3 and that summary.json says so.
+TEST(Synthesizer, TheDefaultTaskEndsFeasibleOnMostSeeds) {
+  int feasible = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SynthOptions o;
+    o.seed = seed;
+    o.threads = 2;
+    o.out_dir = out_dir("default" + std::to_string(seed));
+    o.progress = false;
+    const SynthSummary s = synthesize(D2K_SOURCE_DIR "/tasks/arm_path/pm.p", o);
+    feasible += s.feasible;
+    EXPECT_EQ(s.feasible, s.first_feasible.has_value());
+    if (s.feasible) {
+      EXPECT_LT(*s.first_feasible, s.evaluations);
+      const nlohmann::json j = nlohmann::json::parse(read_text_file(o.out_dir + "/summary.json"));
+      EXPECT_TRUE(j["feasible"]);
+      EXPECT_EQ(j["first_feasible_evaluation"], *s.first_feasible);
+    }
+    fs::remove_all(o.out_dir);
+  }
+  EXPECT_GE(feasible, 2);
 }
 
 // a run can start from a saved population (readPopulation, readFitness): its designs keep

@@ -517,13 +517,13 @@ class Synthesizer {
     if (ev.refill && !stop_) refill();
   }
 
-  // Requirement Prioritization's fill at the start of a group: fresh designs from the kernels
-  // (reuseEmbryos: bred from the embryos and the population)
+  // Requirement Prioritization's fill at the start of a group: popSize new designs (fill_design)
   void refill() {
     std::vector<Individual> batch;
+    const ParentDraw draw = parent_draw();
     for (int k = 0; k < s_.pop_size && static_cast<int>(batch.size()) < s_.pop_size; ++k) {
       const std::uint64_t birth = next_birth_++;
-      Configuration c = create(birth);
+      Configuration c = fill_design(birth, draw);
       if (acceptable(c, batch)) batch.push_back(Individual{std::move(c), {}, birth, false, ""});
     }
     evaluate_batch(batch);
@@ -534,6 +534,19 @@ class Synthesizer {
       pop_.push_back(std::move(ind));
     }
     decimate_to_pop_size(Rng::derive(opt_.seed, next_birth_ + kDeleteStream));
+  }
+
+  // one design of the fill: drawn from the kernels; with reuseEmbryos bred instead, each parent
+  // with equal chance an embryo (a kernel with random parameters) or a member by fitness
+  Configuration fill_design(std::uint64_t birth, const ParentDraw& draw) const {
+    if (!s_.operators.reuse_embryos) return create(birth);
+    Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
+    const auto parent = [&]() -> Configuration {
+      if (rng.uniform01() < 0.5) return random_from(kernels_[rng.uniform_int(kernels_.size())], rng);
+      return pop_[draw(rng)].config;
+    };
+    const Configuration a = parent(), b = parent();
+    return reproduce(a, b, s_.operators, modules_, rng, adaptive_mutation_scale(s_.operators, birth, s_.pop_size));
   }
 
   std::vector<PopulationEntry> entries(const std::vector<Individual>& inds) const {

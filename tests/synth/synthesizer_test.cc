@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "d2k/io/configuration_file.h"
@@ -127,6 +128,66 @@ TEST(Synthesizer, ContinuesFromASavedPopulation) {
   const std::string log = read_text_file(second + "/evaluations.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 49);
   for (const auto& d : {first, second, pm.parent_path().string()}) fs::remove_all(d);
+}
+
+// tests/data/synth_run/pm.p with absolute file names, minLimit 80 and extra variables, in dir
+std::string pm_copy(const std::string& dir, const std::string& extra) {
+  std::string text = read_text_file(kPm);
+  const std::string from = fs::path(kPm).parent_path().string();
+  for (const char* name : {"evalParamFile", "componentDBFilename", "moduleDBFilename", "kernelFilename"}) {
+    const size_t at = text.find(std::string(name) + "[] = \"");
+    text.insert(text.find('"', at) + 1, from + "/");
+  }
+  // the first advance after the initial population (48 designs), where the fill happens
+  text.replace(text.find("int minLimit = 40;"), 18, "int minLimit = 80;");
+  fs::create_directories(dir);
+  const std::string pm = dir + "/pm.p";
+  write_file_atomically(pm, extra + text);  // extra in the global context, before any #context
+  return pm;
+}
+
+// the rows of evaluations.csv; group1 gets the index of the first row in group 1 (the
+// evaluation that advanced), 0 when none
+std::vector<std::string> log_rows(const std::string& dir, size_t* group1) {
+  std::vector<std::string> rows;
+  std::string line;
+  std::istringstream in(read_text_file(dir + "/evaluations.csv"));
+  std::getline(in, line);  // the header
+  *group1 = 0;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string index, birth, group;
+    std::getline(fields, index, ',');
+    std::getline(fields, birth, ',');
+    std::getline(fields, group, ',');
+    if (*group1 == 0 && group == "1") *group1 = rows.size();
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+// reuseEmbryos (with fillAtStartOfGroup) breeds the fill at a group's start from embryos and
+// members: the run is the same up to the first advance, and the fill differs
+TEST(Synthesizer, ReuseEmbryosBreedsTheFillAtAGroupStart) {
+  const std::string a = out_dir("fill0"), b = out_dir("fill1");
+  SynthOptions o;
+  o.seed = 3;
+  o.threads = 2;
+  o.progress = false;
+  o.out_dir = a + "/out";
+  synthesize(pm_copy(a, "int reuseEmbryos = 0;\n"), o);
+  o.out_dir = b + "/out";
+  synthesize(pm_copy(b, "int reuseEmbryos = 1;\n"), o);
+  size_t g0 = 0, g1 = 0;
+  const std::vector<std::string> x = log_rows(a + "/out", &g0), y = log_rows(b + "/out", &g1);
+  ASSERT_GT(g0, 0u) << "the run never left group 0";
+  ASSERT_EQ(g0, g1);
+  for (size_t i = 0; i <= g0; ++i) EXPECT_EQ(x[i], y[i]) << i;
+  // the 16 fill designs (popSize) after the advance: bred ones are not those drawn anew
+  int differing = 0;
+  for (size_t i = g0 + 1; i < g0 + 17 && i < x.size() && i < y.size(); ++i) differing += x[i] != y[i];
+  EXPECT_GE(differing, 8);
+  for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
 TEST(Synthesizer, BadPmFileIsAnInputError) {

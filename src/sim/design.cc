@@ -96,6 +96,28 @@ MjcfOptions scene_options(const Task& task, const Mechanism& mech, const std::st
   return o;
 }
 
+int xml_depth(const std::string& xml) {
+  int depth = 0, deepest = 0;
+  for (size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1)) {
+    if (xml.compare(i, 4, "<!--") == 0) {  // a comment may hold any text, tags too
+      i = xml.find("-->", i);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    const char next = i + 1 < xml.size() ? xml[i + 1] : '\0';
+    if (next == '?' || next == '!') continue;  // declaration
+    if (next == '/') {
+      --depth;
+      continue;
+    }
+    const size_t close = xml.find('>', i);
+    if (close == std::string::npos) break;
+    deepest = std::max(deepest, ++depth);
+    if (xml[close - 1] == '/') --depth;  // <empty/>
+  }
+  return deepest;
+}
+
 Design prepare_design(const Task& task, const Configuration& config, const ComponentDB& db, ModelCache* cache) {
   Design d;
   d.task = std::make_shared<const Task>(apply_task_params(task, config.task_params,
@@ -111,6 +133,12 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   scene.fitted_stack = true;
   scene.kinematic_only = !d.task->dynamic;
   const std::string lean = to_mjcf(mech, scene);
+  if (const int depth = xml_depth(lean); depth > kMaxMjcfDepth) {
+    d.error = "the design nests its bodies " + std::to_string(depth) + " XML elements deep, more than the " +
+              std::to_string(kMaxMjcfDepth) + " MuJoCo's XML reader accepts (a chain of at most " +
+              std::to_string(kMaxChainBodies) + " bodies, docs/mujoco.md)";
+    return d;
+  }
   std::shared_ptr<const CompileResult> result =
       cache ? cache->get_or_compile(lean) : std::make_shared<const CompileResult>(compile_mjcf(lean));
   if (!result->model) {

@@ -63,7 +63,16 @@ struct Design {
 // the scene of a task around a mechanism: via point markers, obstacles and carried payloads
 MjcfOptions scene_options(const Task& task, const Mechanism& mech, const std::string& model_name);
 
-// instantiates, writes and compiles (through the cache when given) one design for a task
+// MuJoCo 2.2.2 reads MJCF with tinyxml2, which refuses elements nested 100 deep
+// (TINYXML2_MAX_ELEMENT_DEPTH): a design rule, checked before compiling. With the document's
+// own levels (mujoco, worldbody) and a body's geoms that allows a chain of kMaxChainBodies.
+constexpr int kMaxMjcfDepth = 99;
+constexpr int kMaxChainBodies = 96;
+// the deepest element nesting of an XML text (the root element is 1)
+int xml_depth(const std::string& xml);
+
+// instantiates, writes and compiles (through the cache when given) one design for a task;
+// a design over kMaxMjcfDepth comes back with model null and error saying so
 // @throws InputError for configurations that cannot be built (unknown types, bad parameters,
 //   task parameter counts); a design MuJoCo rejects comes back with model null and error set
 Design prepare_design(const Task& task, const Configuration& config, const ComponentDB& db,

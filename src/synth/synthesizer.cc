@@ -45,6 +45,8 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint64_t kCreateStream = 0, kDeleteStream = 1ull << 62;
 // modules inserted at most into a kernel when creating the initial population
 constexpr int kMaxInitialInsertions = 8;
+// designs made with none valid after which creation gives up, whatever creationTimeout says
+constexpr int kHopelessCreations = 100000;
 
 std::string fixed(double v, int digits = 4) {
   char buf[64];
@@ -235,15 +237,45 @@ class Synthesizer {
     }
     while (static_cast<int>(batch.size()) < kBatchSize && static_cast<int>(pop_.size() + batch.size()) < s_.init_pop_size) {
       if (creation_tries_++ >= s_.creation_timeout) {
-        throw InputError({pfile_.file(), 0, 0},
-                         "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs within creationTimeout = " +
-                             std::to_string(s_.creation_timeout) + " attempts, found only " + std::to_string(pop_.size() + batch.size()));
+        creation_failure(batch, "within creationTimeout = " + std::to_string(s_.creation_timeout) + " attempts");
       }
+      if (creation_tries_ > kHopelessCreations && pop_.empty() && batch.empty()) {
+        creation_failure(batch, "and none of the first " + std::to_string(kHopelessCreations) +
+                                    " designs made from the kernels and the module database passed");
+      }
+      creation_progress(batch.size());
       const std::uint64_t birth = next_birth_++;
       Configuration c = create(birth);
       if (acceptable(c, batch)) batch.push_back(Individual{std::move(c), {}, birth, false, ""});
     }
     return batch;
+  }
+
+  // why the initial population could not be made: the fates of the designs made (this session's)
+  [[noreturn]] void creation_failure(const std::vector<Individual>& batch, const std::string& limit) {
+    const GroupCounts& n = group_counts();
+    std::string filtered;
+    std::int64_t filtered_all = 0;
+    for (const auto& [name, count] : n.filtered) {
+      filtered += (filtered.empty() ? "" : ", ") + name + " " + std::to_string(count);
+      filtered_all += count;
+    }
+    throw InputError({pfile_.file(), 0, 0},
+                     "expected to create " + std::to_string(s_.init_pop_size) + " valid, filter-passing designs " + limit +
+                         ", found only " + std::to_string(pop_.size() + batch.size()) + ": of " + std::to_string(n.made) +
+                         " designs made, " + std::to_string(n.invalid) + " broke the design rules, " +
+                         std::to_string(filtered_all) + " were filtered out" + (filtered.empty() ? "" : " (" + filtered + ")") +
+                         ", " + std::to_string(n.duplicate) + " were duplicates");
+  }
+
+  // a line every ten seconds while the initial population is slow to make
+  void creation_progress(size_t in_batch) {
+    if (!opt_.progress || (creation_tries_ & 1023) != 0) return;
+    const double secs = elapsed();
+    if (secs < next_report_) return;
+    next_report_ = secs + 10;
+    std::fprintf(stderr, "creating the initial population: %zu of %d valid after %d designs made\n",
+                 pop_.size() + in_batch, s_.init_pop_size, creation_tries_);
   }
 
   // evaluates the initial population a batch at a time, with a checkpoint after each

@@ -190,6 +190,31 @@ TEST(Synthesizer, ReuseEmbryosBreedsTheFillAtAGroupStart) {
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
+// a module DB and filters that can never give a valid design end creation with the reason,
+// however large creationTimeout is (it once spun for 14 minutes at 2^31 - 1)
+TEST(Synthesizer, HopelessCreationStopsAndSaysWhy) {
+  const std::string dir = out_dir("hopeless");
+  std::string pm = pm_copy(dir, "int creationTimeout = 2147483647;\n");
+  std::string text = read_text_file(pm);
+  text.replace(text.find("int min = 3;"), 12, "int min = 50;");  // dofFilter: 50 joints, never
+  text.replace(text.find("int max = 7;"), 12, "int max = 60;");
+  write_file_atomically(pm, text);
+  SynthOptions o;
+  o.out_dir = dir + "/out";
+  o.progress = false;
+  try {
+    synthesize(pm, o);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("none of the first 100000 designs made from the kernels and the module "
+                                         "database passed, found only 0: of 100000 designs made, 0 broke the design "
+                                         "rules, 100000 were filtered out (dofFilter 100000)"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Synthesizer, BadPmFileIsAnInputError) {
   const fs::path dir = out_dir("bad");
   fs::create_directories(dir);

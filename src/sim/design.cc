@@ -54,7 +54,9 @@ MjcfOptions scene_options(const Task& task, const Mechanism& mech, const std::st
   o.integrator = task.dynamic ? task.integrator : "Euler";
   for (const auto& path : task.paths) {
     if (path.spec.frame != PathFrame::world) continue;
-    for (size_t i = 0; i < path.spec.points.size(); ++i) {
+    // a dense path is drawn with every stride-th point: the picture, not a model per point
+    const size_t n = path.spec.points.size(), stride = (n + kMaxPathMarkers - 1) / kMaxPathMarkers;
+    for (size_t i = 0; i < n; i += std::max<size_t>(stride, 1)) {
       const ViaPoint& v = path.spec.points[i];
       SceneMarker m;
       m.name = "via_" + path.label + "_" + std::to_string(i);

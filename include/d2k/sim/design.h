@@ -68,6 +68,9 @@ MjcfOptions scene_options(const Task& task, const Mechanism& mech, const std::st
 // own levels (mujoco, worldbody) and a body's geoms that allows a chain of kMaxChainBodies.
 constexpr int kMaxMjcfDepth = 99;
 constexpr int kMaxChainBodies = 96;
+// via points drawn per path at most (a denser path shows every k-th): a marker is a site in
+// every model of the design, and 300,000 of them made 60 MB of MJCF per design
+constexpr std::size_t kMaxPathMarkers = 1000;
 // the deepest element nesting of an XML text (the root element is 1)
 int xml_depth(const std::string& xml);
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "d2k/io/named_file.h"
 #include "d2k/io/path_file.h"
 #include "d2k/io/suggest.h"
 
@@ -76,7 +77,8 @@ void read_path(const PFile& p, const std::string& ctx, bool relative, Task& t) {
     fail_at(p, ctx, "readPath", "expected readPath = 1: d2k reads via points from pathFilename only");
   }
   const std::string file = p.get_string(ctx, "pathFilename");
-  s.points = read_path_file(beside(p, file), same_tol);
+  const std::string path_file = beside(p, file);
+  s.points = read_named_file(p, ctx, "pathFilename", path_file, [&] { return read_path_file(path_file, same_tol); });
   if (p.has(ctx, "np") && p.get_int(ctx, "np") != static_cast<int>(s.points.size())) {
     fail_at(p, ctx, "np", "expected np to match the " + std::to_string(s.points.size()) + " via points of " + file +
                               ", found " + std::to_string(p.get_int(ctx, "np")));
@@ -105,7 +107,9 @@ void read_payload(const PFile& p, const std::string& ctx, Task& t) {
   TaskPayload pl;
   pl.label = p.get_string(ctx, "label", ctx);
   const bool per_poly = p.get_flag(ctx, "perPolyColors", false);
-  pl.shape = read_polyhedra_file(beside(p, p.get_string(ctx, "payloadFilename")), per_poly);
+  const std::string shape_file = beside(p, p.get_string(ctx, "payloadFilename"));
+  pl.shape = read_named_file(p, ctx, "payloadFilename", shape_file,
+                             [&] { return read_polyhedra_file(shape_file, per_poly); });
   pl.mass = mass_properties(pl.shape);
   pl.origin = Pose::Identity();
   pl.origin.translation() = p.get_vector(ctx, "originPos", Eigen::Vector3d::Zero());
@@ -135,7 +139,9 @@ void read_collisions(const PFile& p, const std::string& ctx, Task& t) {
     fail_at(p, ctx, "addCfgLinks", "expected addCfgLinks = 1: the robot's links are always checked");
   }
   if (p.get_flag(ctx, "readObstacles", false)) {
-    c.obstacles = read_polyhedra_file(beside(p, p.get_string(ctx, "obstacleFilename")), false).polyhedra;
+    const std::string file = beside(p, p.get_string(ctx, "obstacleFilename"));
+    c.obstacles =
+        read_named_file(p, ctx, "obstacleFilename", file, [&] { return read_polyhedra_file(file, false); }).polyhedra;
   }
 }
 

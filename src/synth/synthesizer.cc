@@ -294,6 +294,19 @@ class Synthesizer {
       progress();
     }
     pending_.clear();
+    refuse_a_task_no_design_can_run();
+  }
+
+  // every design of a whole initial population failed with one and the same reason: that is
+  // the task's doing (its files or variables), not the designs'; exit 2 rather than evolve
+  void refuse_a_task_no_design_can_run() const {
+    if (pop_.size() < 2 || stop_) return;
+    for (const auto& ind : pop_)
+      if (!ind.failed || ind.reason != pop_.front().reason) return;
+    throw InputError(pfile_.value_location("", "evalParamFile"),
+                     "expected a task some design can be simulated on, found every one of the " +
+                         std::to_string(pop_.size()) + " designs of the initial population failed with: " +
+                         pop_.front().reason);
   }
 
   // stochastic decimation to popSize; the feasibly-optimal set stays

@@ -215,6 +215,34 @@ TEST(Synthesizer, HopelessCreationStopsAndSaysWhy) {
   fs::remove_all(dir);
 }
 
+// a task on which no design can run (every one fails for the same reason) is bad input: the
+// run stops after the initial population and says why, rather than evolving failures
+TEST(Synthesizer, ATaskOnWhichEveryDesignFailsAlikeIsAnInputError) {
+  const std::string dir = out_dir("no_design_runs");
+  const std::string pm = pm_copy(dir, "");
+  std::string pm_text = read_text_file(pm);
+  const std::string from = fs::path(kPm).parent_path().string();
+  pm_text.replace(pm_text.find(from + "/eval.p"), from.size() + 7, dir + "/eval.p");
+  write_file_atomically(pm, pm_text);
+  std::string eval = read_text_file(from + "/eval.p");
+  eval.replace(eval.find("double maxRealtime = 30.0;"), 26, "double maxRealtime = 1e-9;");
+  eval.replace(eval.find("\"path.txt\""), 10, "\"" + from + "/path.txt\"");
+  write_file_atomically(dir + "/eval.p", eval);
+  SynthOptions o;
+  o.out_dir = dir + "/out";
+  o.progress = false;
+  try {
+    synthesize(pm, o);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a task some design can be simulated on, found every one of the 48 "
+                                         "designs of the initial population failed with: maxRealtime exceeded"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Synthesizer, BadPmFileIsAnInputError) {
   const fs::path dir = out_dir("bad");
   fs::create_directories(dir);

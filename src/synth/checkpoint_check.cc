@@ -77,11 +77,22 @@ void check_sizes(const Checkpoint& c, const PmSettings& s, const std::string& fi
   }
 }
 
+// the initial phase of a run that read its population holds those designs, no more
+void check_read_designs(const Checkpoint& c, const PmSettings& s, const std::string& file, size_t read_designs) {
+  if (c.phase != RunPhase::Initial || !s.read_population) return;
+  const size_t held = c.population.size() + c.pending.size();
+  if (held > read_designs) {
+    bad(file, "/pending", "at most the " + std::to_string(read_designs) + " designs of " + s.pop_filename +
+                               " in population and pending together", std::to_string(held));
+  }
+}
+
 }  // namespace
 
-void check_checkpoint_fits(const Checkpoint& c, const PmSettings& s, const std::string& file) {
+void check_checkpoint_fits(const Checkpoint& c, const PmSettings& s, const std::string& file, size_t read_designs) {
   check_counts(c, s, file);
   check_sizes(c, s, file);
+  check_read_designs(c, s, file, read_designs);
   check_designs(c, s, file, false);
   check_designs(c, s, file, true);
 }

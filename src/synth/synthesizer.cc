@@ -448,7 +448,11 @@ class Synthesizer {
   RequirementTracker restore(const Checkpoint& c) {
     const std::string where = (fs::path(opt_.out_dir) / "checkpoint.json").string();
     const auto bad = [&](const std::string& what) { throw InputError({where, 0, 0}, "expected " + what); };
-    check_checkpoint_fits(c, s_, where);
+    size_t read_designs = 0;
+    if (c.phase == RunPhase::Initial && s_.read_population) {
+      read_designs = named(s_.pop_filename, "popFilename", [&] { return read_population(s_.pop_filename); }).size();
+    }
+    check_checkpoint_fits(c, s_, where, read_designs);
     phase_ = c.phase;
     pop_ = c.population;
     pending_ = c.pending;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "d2k/io/configuration_file.h"
 #include "run_inputs.h"
 
 namespace d2k {
@@ -224,6 +225,31 @@ TEST(RunInputs, ACheckpointThatDoesNotFitTheRunIsRefused) {
   // nothing was touched by the refused resumes
   EXPECT_EQ(read_text_file((out / "evaluations.csv").string()), csv);
   EXPECT_EQ(resume_from(good).status, 0);
+}
+
+// with readPopulation the initial phase holds the designs of popFilename, no more
+TEST(RunInputs, AnInitialCheckpointHoldsNoMoreThanThePopulationFileRead) {
+  const test::ScratchDir tmp("checkpoint_read_pop");
+  const fs::path first = finished_run(tmp);
+  const std::string pop = (first / "pop.l").string();
+  const size_t designs = read_population(pop).size();
+  fs::create_directories(tmp / "second");
+  const std::string pm = write_pm(tmp / "second", {{"readPopulation", "int readPopulation = 1;"},
+                                                   {"popFilename", "char popFilename[] = \"" + pop + "\";"}});
+  const fs::path out = tmp / "second_run";
+  const test::CommandResult run = synth(pm, out, "--budget 32");
+  ASSERT_EQ(run.status, 0) << run.out;
+  nlohmann::json c = checkpoint_of(out);
+  c["phase"] = "initial";
+  while (c["population"].size() <= designs) c["population"].push_back(c["population"][0]);
+  write_text(out / "checkpoint.json", c.dump(1));
+  const test::CommandResult r = resume(out);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find((out / "checkpoint.json").string() + "#/pending: expected at most the " +
+                       std::to_string(designs) + " designs of " + pop + " in population and pending together, found " +
+                       std::to_string(designs + 1)),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(RunInputs, CommandLineIntegersOutOfRangeAreRefused) {

@@ -190,6 +190,20 @@ TEST(Synthesizer, ReuseEmbryosBreedsTheFillAtAGroupStart) {
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
+// the what() of the InputError a run of pm (out in dir/out) ends with; a failure when none
+std::string input_error_of(const std::string& pm, const std::string& dir) {
+  SynthOptions o;
+  o.out_dir = dir + "/out";
+  o.progress = false;
+  try {
+    synthesize(pm, o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
 // a module DB and filters that can never give a valid design end creation with the reason,
 // however large creationTimeout is (it once spun for 14 minutes at 2^31 - 1)
 TEST(Synthesizer, HopelessCreationStopsAndSaysWhy) {
@@ -199,19 +213,10 @@ TEST(Synthesizer, HopelessCreationStopsAndSaysWhy) {
   text.replace(text.find("int min = 3;"), 12, "int min = 50;");  // dofFilter: 50 joints, never
   text.replace(text.find("int max = 7;"), 12, "int max = 60;");
   write_file_atomically(pm, text);
-  SynthOptions o;
-  o.out_dir = dir + "/out";
-  o.progress = false;
-  try {
-    synthesize(pm, o);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("none of the first 100000 designs made from the kernels and the module "
+  EXPECT_NE(input_error_of(pm, dir).find("none of the first 100000 designs made from the kernels and the module "
                                          "database passed, found only 0: of 100000 designs made, 0 broke the design "
                                          "rules, 100000 were filtered out (dofFilter 100000)"),
-              std::string::npos)
-        << e.what();
-  }
+            std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -228,18 +233,9 @@ TEST(Synthesizer, ATaskOnWhichEveryDesignFailsAlikeIsAnInputError) {
   eval.replace(eval.find("double maxRealtime = 30.0;"), 26, "double maxRealtime = 1e-9;");
   eval.replace(eval.find("\"path.txt\""), 10, "\"" + from + "/path.txt\"");
   write_file_atomically(dir + "/eval.p", eval);
-  SynthOptions o;
-  o.out_dir = dir + "/out";
-  o.progress = false;
-  try {
-    synthesize(pm, o);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected a task some design can be simulated on, found every one of the 48 "
+  EXPECT_NE(input_error_of(pm, dir).find("expected a task some design can be simulated on, found every one of the 48 "
                                          "designs of the initial population failed with: maxRealtime exceeded"),
-              std::string::npos)
-        << e.what();
-  }
+            std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -11,6 +11,7 @@
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -79,6 +80,7 @@ TEST(Synthesizer, FindsArmsThatCompleteThePathOnMostSeeds) {
 // Measured with tools/bench_synth_quality over seeds 1..20 (docs/synthesis-quality.md): every
 // one of seeds 1..3 succeeds; the test asks 2 of 3 and that summary.json says so.
 TEST(Synthesizer, TheDefaultTaskEndsFeasibleOnMostSeeds) {
+  if (test::kSanitized) GTEST_SKIP() << "a search-quality test: run in the normal build";
   int feasible = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SynthOptions o;

@@ -20,7 +20,7 @@ int stageLimit = 600;
 // cost 40 evaluations of arms that mostly cannot even complete the path)
 int minLimit = 50;
 int fillAtStartOfGroup = 0;
-int debugLimit = 6000;   // the default run: 5 to 25 s on two cores, most stop sooner (stageLimit)
+int debugLimit = 6000;   // the default run: 2 to 8 s on two idle cores, most stop sooner (stageLimit)
 
 int numFilters = 2;
 int numMetrics = 5;

@@ -41,18 +41,16 @@ std::uint64_t integer_option(const Options& o, const std::string& name, std::uin
                    ", found " + (text.empty() ? "an empty value" : "`" + text + "`"));
 }
 
-// the pm p-file's settings as the run reads them; with strict, the pm and evaluator p-files
-// are also read as the run reads them and a variable no reader asks for stops the run
-PmSettings read_pm(const std::string& pm, bool strict) {
+// --strict: the pm and evaluator p-files read as the run reads them, and a variable no reader
+// asks for stops the run before anything is written
+void check_strictly(const std::string& pm) {
   PFile p = PFile::read(pm);
   const PmSettings s = read_pm_settings(p);
-  if (!strict) return s;
   make_cfg_filters(s.filters, p);
   PFile task = PFile::read(s.eval_param_file);
   read_task(task);
   const int unknown = report_unused_variables(p, true) + report_unused_variables(task, true);
   if (unknown > 0) throw ReportedError("variables d2k does not read");
-  return s;
 }
 
 }  // namespace
@@ -69,9 +67,9 @@ int run_synth(const Args& args) {
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
   so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0, kMaxThreads));
-  // the seed: --seed, else the pm p-file's randomSeed, else 1 (a resumed run keeps its own)
-  const int pm_seed = resume ? -1 : read_pm(pm, o.has("--strict")).random_seed;
-  so.seed = integer_option(o, "--seed", pm_seed >= 0 ? static_cast<std::uint64_t>(pm_seed) : 1, 0, UINT64_MAX);
+  // without --seed the run takes the pm p-file's randomSeed, else 1 (a resumed run keeps its own)
+  if (o.values.count("--seed")) so.seed = integer_option(o, "--seed", 1, 0, UINT64_MAX);
+  if (o.has("--strict") && !resume) check_strictly(pm);
   so.out_dir = o.get("--out", "out");
   if (so.out_dir.empty()) throw UsageError("expected a folder for --out, found an empty name");
   if (o.values.count("--budget")) so.budget = static_cast<int>(integer_option(o, "--budget", 0, 1, INT_MAX));

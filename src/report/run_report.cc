@@ -111,7 +111,7 @@ std::vector<MetricColumn> metric_columns(const PmSettings& s, const RunLog& log,
   for (size_t i = 0; i < s.metrics.size(); ++i) {
     MetricColumn c;
     c.spec = s.metrics[i];
-    c.column = c.spec.name + (c.spec.mode == MetricMode::None ? "" : std::string(".") + to_string(c.spec.mode));
+    c.column = metric_column(c.spec);
     const MetricInfo* info = find_metric(c.spec.name);
     c.unit = info ? unit_of(*info, c.spec.mode) : "";
     c.group = groups[i];

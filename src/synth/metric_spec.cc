@@ -65,6 +65,10 @@ constexpr NamedComparison kComparisons[] = {
 
 }  // namespace
 
+std::string metric_column(const MetricSpec& m) {
+  return m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
+}
+
 const char* to_string(Comparison op) {
   for (const NamedComparison& c : kComparisons)
     if (c.op == op) return c.text;

@@ -18,13 +18,10 @@ std::string number(double v, int digits = 4) {
   return buf;
 }
 
-std::string column_name(const MetricSpec& m) {
-  return m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
-}
-
+// the unit of the metric's values in its mode (energyMetric: W, but J for INTEGRAL)
 std::string unit_of(const MetricSpec& m) {
   const MetricInfo* info = find_metric(m.name);
-  return info ? info->unit : "-";
+  return info ? d2k::unit_of(*info, m.mode) : "-";
 }
 
 std::string requirement_text(const MetricSpec& m) {
@@ -102,7 +99,7 @@ std::string optimal_table(const SynthSummary& s) {
   rows[0] = {"design", "feasible"};
   rows[1] = {"", "all groups"};
   for (const MetricSpec& m : s.metrics) {
-    rows[0].push_back(column_name(m) + " (" + unit_of(m) + ")");
+    rows[0].push_back(metric_column(m) + " (" + unit_of(m) + ")");
     rows[1].push_back(requirement_text(m));
   }
   rows[0].push_back("files");
@@ -138,7 +135,7 @@ std::string summary_json(const SynthSummary& s) {
   json requirements = json::array();
   for (std::size_t k = 0; k < s.metrics.size(); ++k) {
     const MetricSpec& m = s.metrics[k];
-    requirements.push_back({{"column", column_name(m)}, {"unit", unit_of(m)}, {"op", to_string(m.op)},
+    requirements.push_back({{"column", metric_column(m)}, {"unit", unit_of(m)}, {"op", to_string(m.op)},
                             {"thresh", m.op == Comparison::Nop ? json(nullptr) : json(m.thresh)}, {"group", groups[k]}});
   }
   json designs = json::array();
@@ -146,7 +143,7 @@ std::string summary_json(const SynthSummary& s) {
     const Individual& ind = s.population[d.member];
     json values = json::object();
     for (std::size_t k = 0; k < s.metrics.size(); ++k)
-      values[column_name(s.metrics[k])] = std::isfinite(ind.raw[k]) ? json(ind.raw[k]) : json(nullptr);
+      values[metric_column(s.metrics[k])] = std::isfinite(ind.raw[k]) ? json(ind.raw[k]) : json(nullptr);
     designs.push_back({{"file", d.file}, {"mjcf", d.mjcf.empty() ? json(nullptr) : json(d.mjcf)},
                        {"birth", ind.birth}, {"feasible", d.feasible}, {"values", values},
                        {"metrics", metrics_json(d.evaluation)}, {"status", to_string(d.evaluation.status)},

@@ -62,6 +62,7 @@ class Synthesizer {
       : opt_(o), pm_text_(read_text_file(pm_file)), pfile_(PFile::parse(pm_text_, pm_file)), folder_(std::move(folder)),
         resume_(std::move(resume)) {
     s_ = read_pm_settings(pfile_);
+    seed_ = opt_.seed ? *opt_.seed : s_.random_seed >= 0 ? static_cast<std::uint64_t>(s_.random_seed) : 1;
     if (s_.eval_type != "pathEvaluator") {
       throw InputError(pfile_.value_location("", "evalType"),
                        "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
@@ -114,7 +115,7 @@ class Synthesizer {
         write_population("initPop.l", pop_);
         stop_ = "saveAndQuitAfterCreation";
       } else if (!stop_) {
-        decimate_to_pop_size(Rng::derive(opt_.seed, kDeleteStream));
+        decimate_to_pop_size(Rng::derive(seed_, kDeleteStream));
         if (s_.save_after_decimation) write_population("init.l", pop_);
         phase_ = RunPhase::Steady;
         save_checkpoint();
@@ -191,7 +192,7 @@ class Synthesizer {
 
   // designs from the kernels: their var parameters drawn anew, then a few modules inserted
   Configuration create(std::uint64_t birth) const {
-    Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
+    Rng rng = Rng::derive(seed_, birth + kCreateStream);
     Configuration c = random_from(kernels_[birth % kernels_.size()], rng);
     const int insertions = static_cast<int>(rng.uniform_int(kMaxInitialInsertions + 1));
     for (int i = 0; i < insertions; ++i) insert_module(c, modules_, rng);
@@ -325,7 +326,7 @@ class Synthesizer {
     const ParentDraw draw = parent_draw();
     for (int k = 0; k < kBatchSize; ++k) {
       const std::uint64_t birth = next_birth_++;
-      Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
+      Rng rng = Rng::derive(seed_, birth + kCreateStream);
       std::optional<Configuration> child;
       for (int attempt = 0; attempt < 20 && !child; ++attempt) {
         if (opt_.random_search) {
@@ -381,12 +382,9 @@ class Synthesizer {
 
   // the module types in list order: designs that differ in parameters only share it
   static std::uint64_t topology_key(const Configuration& c) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (const auto& m : c.modules) {
-      for (unsigned char ch : m.type) h = (h ^ ch) * 1099511628211ull;
-      h = (h ^ 0xff) * 1099511628211ull;
-    }
-    return h;
+    std::string types;
+    for (const auto& m : c.modules) types += m.type + ' ';
+    return text_hash(types);
   }
 
   SynthSummary finish() {
@@ -405,10 +403,6 @@ class Synthesizer {
     return sum;
   }
 
-  static std::string metric_column(const MetricSpec& m) {
-    return m.name + (m.mode == MetricMode::None ? "" : std::string(".") + to_string(m.mode));
-  }
-
   std::string log_path() const { return (fs::path(opt_.out_dir) / "evaluations.csv").string(); }
 
   // evaluations.csv gets the rows of the evaluations since the last flush
@@ -424,7 +418,7 @@ class Synthesizer {
     Checkpoint c;
     c.pm_file = pm_file_;
     c.pm_hash = text_hash(pm_text_);
-    c.seed = opt_.seed;
+    c.seed = seed_;
     c.budget = opt_.budget;
     c.random_search = opt_.random_search;
     c.phase = phase_;
@@ -556,7 +550,7 @@ class Synthesizer {
     const TrackerEvent ev = observe(ind);
     hashes_.insert(ind.config);
     pop_.push_back(std::move(ind));
-    Rng rng = Rng::derive(opt_.seed, birth + kDeleteStream);
+    Rng rng = Rng::derive(seed_, birth + kDeleteStream);
     const auto scores = score_population(tracker_->scoring(), raws());
     const auto optimal = feasibly_optimal_set(scores);
     if (auto victim = select_for_deletion(relative_fitness(selection_log_fitness(scores)), optimal, s_.pop_size, rng)) {
@@ -582,14 +576,14 @@ class Synthesizer {
       hashes_.insert(ind.config);
       pop_.push_back(std::move(ind));
     }
-    decimate_to_pop_size(Rng::derive(opt_.seed, next_birth_ + kDeleteStream));
+    decimate_to_pop_size(Rng::derive(seed_, next_birth_ + kDeleteStream));
   }
 
   // one design of the fill: drawn from the kernels; with reuseEmbryos bred instead, each parent
   // with equal chance an embryo (a kernel with random parameters) or a member by fitness
   Configuration fill_design(std::uint64_t birth, const ParentDraw& draw) const {
     if (!s_.operators.reuse_embryos) return create(birth);
-    Rng rng = Rng::derive(opt_.seed, birth + kCreateStream);
+    Rng rng = Rng::derive(seed_, birth + kCreateStream);
     const auto parent = [&]() -> Configuration {
       if (rng.uniform01() < 0.5) return random_from(kernels_[rng.uniform_int(kernels_.size())], rng);
       return pop_[draw(rng)].config;
@@ -730,9 +724,8 @@ class Synthesizer {
     sum.first_feasible = first_feasible_all_;
     sum.metrics = s_.metrics;
     sum.selection_mode = s_.selection_mode;
-    sum.seed = opt_.seed;
+    sum.seed = seed_;
     sum.random_search = opt_.random_search;
-    sum.out_dir = opt_.out_dir;
     sum.eval_file = s_.eval_param_file;
     sum.groups = counts_;
     sum.threads = threads_;
@@ -748,6 +741,7 @@ class Synthesizer {
   std::string pm_file_;  // absolute
   std::unique_ptr<RunFolder> folder_;
   PmSettings s_;
+  std::uint64_t seed_ = 1;  // the run's: --seed, else randomSeed, else 1
   std::vector<std::unique_ptr<CfgFilter>> filters_;
   Task task_;
   ComponentDB db_;

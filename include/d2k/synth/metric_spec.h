@@ -47,6 +47,9 @@ double log_adjusted_fitness(const MetricSpec& m, double raw);
 // every test, Nop included
 bool satisfies(const MetricSpec& m, double raw);
 
+// the metric's column in evaluations.csv and summary.json: name, or name.MODE
+std::string metric_column(const MetricSpec& m);
+
 // "==", "<=", ..., "NOP"
 const char* to_string(Comparison op);
 

@@ -20,7 +20,7 @@ namespace d2k {
 
 struct SynthOptions {
   int threads = 0;              // 0: OpenMP's default (one per core)
-  std::uint64_t seed = 1;       // run seed
+  std::optional<std::uint64_t> seed;  // run seed; none: the pm file's randomSeed, else 1
   std::string out_dir = "out";  // logs, populations and exported designs
   std::optional<int> budget;    // evaluations at most, in place of debugLimit (and of maxIndividuals when smaller)
   bool progress = true;         // live progress line on stderr
@@ -72,7 +72,6 @@ struct SynthSummary {
   SelectionMode selection_mode = SelectionMode::Req;
   std::uint64_t seed = 1;
   bool random_search = false;
-  std::string out_dir;
   std::string eval_file;             // the evaluator p-file (evalParamFile), for `d2k eval`
   int threads = 1;                   // evaluation threads used
   std::vector<GroupCounts> groups;  // per requirement group, since the run (or its resume) began

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "d2k/model/mobility.h"
 #include "d2k/model/module_type.h"
 #include "settings_text.h"
 
@@ -92,6 +93,18 @@ void EndPointFilter::read(const PFile& p, const std::string& ctx) { read_range(p
 
 bool EndPointFilter::acceptable(const Configuration& c) const { return within(count_end_points(c), min, max); }
 
+void MobilityFilter::read(const PFile& p, const std::string& ctx) {
+  min = p.get_int(ctx, "min");
+  if (min < 0 || min > 6) bad_value(p, ctx, "min", "expected `min` between 0 and 6, found " + std::to_string(min));
+  include_base = p.get_flag(ctx, "includeBase", false);
+}
+
+bool MobilityFilter::acceptable(const Mechanism& mech) const {
+  for (const EndEffector& e : mech.end_effectors)
+    if (tool_mobility(mech, e, include_base) < min) return false;
+  return true;
+}
+
 void ModuleRedundancyFilter::read(const PFile& p, const std::string& ctx) {
   const int n = p.get_int(ctx, "numIllegalPairs");
   if (n < 0 || n > kMaxIllegalPairs) {
@@ -127,7 +140,7 @@ bool ModuleRedundancyFilter::acceptable(const Configuration& c) const {
 
 const std::vector<std::string>& cfg_filter_names() {
   static const std::vector<std::string> names = {"dofFilter", "endPointFilter", "endPointFiter",
-                                                 "moduleRedundancyFilter"};
+                                                 "mobilityFilter", "moduleRedundancyFilter"};
   return names;
 }
 
@@ -135,6 +148,7 @@ std::unique_ptr<CfgFilter> make_cfg_filter(const std::string& class_name) {
   if (class_name == "dofFilter") return std::make_unique<DofFilter>();
   // the tutorial spells it both ways
   if (class_name == "endPointFilter" || class_name == "endPointFiter") return std::make_unique<EndPointFilter>();
+  if (class_name == "mobilityFilter") return std::make_unique<MobilityFilter>();
   if (class_name == "moduleRedundancyFilter") return std::make_unique<ModuleRedundancyFilter>();
   return nullptr;
 }

@@ -95,9 +95,8 @@ ModuleDB parse_module_db(const std::string& text, const std::string& file) {
     fail(forms[1].where, "expected end of file after the module list, found " + describe(forms[1]));
   }
   const SExpr& list = forms[0];
-  if (list.is_empty_list()) {
-    fail(list.where, "expected at least one module in the module database, found " + describe(list));
-  }
+  // `()`: no module to insert or substitute, so the pm changes only the kernel's parameters
+  if (list.is_empty_list()) return {};
   if (!list.is_list) {
     fail(list.where, std::string("expected a module database ") + kDBForm + ", found " + describe(list));
   }

@@ -19,6 +19,7 @@
 #include "d2k/io/named_file.h"
 #include "d2k/io/pfile.h"
 #include "d2k/mjcf/model_cache.h"
+#include "d2k/model/instantiate.h"
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
@@ -68,6 +69,8 @@ class Synthesizer {
                        "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
     }
     filters_ = make_cfg_filters(s_.filters, pfile_);
+    for (const auto& f : filters_)
+      if (f->judges_mechanism()) mechanism_filters_.push_back(f.get());
     const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
     all_groups_.emplace(s_.metrics, s_.selection_mode, *std::max_element(groups.begin(), groups.end()));
     PFile task_file = named(s_.eval_param_file, "evalParamFile", [&] { return PFile::read(s_.eval_param_file); });
@@ -160,6 +163,16 @@ class Synthesizer {
     if (!is_valid_design(c)) return ++n.invalid, false;
     for (const auto& f : filters_)
       if (!f->acceptable(c)) return ++n.filtered[f->name()], false;
+    if (!mechanism_filters_.empty()) {
+      Mechanism mech;
+      try {
+        mech = instantiate(c, db_);
+      } catch (const InputError&) {
+        return ++n.invalid, false;
+      }
+      for (const CfgFilter* f : mechanism_filters_)
+        if (!f->acceptable(mech)) return ++n.filtered[f->name()], false;
+    }
     if (s_.prevent_duplicates) {
       if (hashes_.count(c)) return ++n.duplicate, false;
       for (const auto& b : batch)
@@ -743,6 +756,7 @@ class Synthesizer {
   PmSettings s_;
   std::uint64_t seed_ = 1;  // the run's: --seed, else randomSeed, else 1
   std::vector<std::unique_ptr<CfgFilter>> filters_;
+  std::vector<const CfgFilter*> mechanism_filters_;  // of filters_, those that judge a built mechanism
   Task task_;
   ComponentDB db_;
   ModuleDB modules_;

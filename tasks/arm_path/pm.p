@@ -13,6 +13,7 @@ char kernelFilename[] = "kernel.l";
 int popSize = 40;
 int initPopSize = 160;
 int maxIndividuals = 6000;
+int creationTimeout = 100000;  // two in three random arms fail dofFilter or mobilityFilter
 int stageLimit = 600;
 // the GA's settings, measured over seeds (docs/synthesis-quality.md): the next group starts 50
 // evaluations after the first design feasible for this one (300 spent a quarter of the old
@@ -22,7 +23,7 @@ int minLimit = 50;
 int fillAtStartOfGroup = 0;
 int debugLimit = 6000;   // the default run: 2 to 8 s on two idle cores, most stop sooner (stageLimit)
 
-int numFilters = 2;
+int numFilters = 3;
 int numMetrics = 5;
 enum selectionMode = req;
 
@@ -35,6 +36,12 @@ int max = 7;
 char class[] = "endPointFilter";
 int min = 1;
 int max = 1;
+
+// arms whose joints line up (roll joints in a row) count as DOFs but cannot hold the tool's
+// orientation along the path: every tool must move in all 6 directions (docs/operators.md)
+#filter2
+char class[] = "mobilityFilter";
+int min = 6;
 
 #metric0
 char name[] = "pathCompletionMetric";

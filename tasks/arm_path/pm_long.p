@@ -15,11 +15,12 @@ char kernelFilename[] = "kernel.l";
 int popSize = 100;
 int initPopSize = 1000;
 int maxIndividuals = 60000;   // the tutorial's default
+int creationTimeout = 100000;
 int stageLimit = 60000;
 int minLimit = 2000;
 int stopAtMax = 1;        // the whole 60,000, whatever the requirement groups do
 
-int numFilters = 2;
+int numFilters = 3;
 int numMetrics = 5;
 enum selectionMode = req;
 
@@ -32,6 +33,12 @@ int max = 7;
 char class[] = "endPointFilter";
 int min = 1;
 int max = 1;
+
+// arms whose joints line up (roll joints in a row) count as DOFs but cannot hold the tool's
+// orientation along the path: every tool must move in all 6 directions (docs/operators.md)
+#filter2
+char class[] = "mobilityFilter";
+int min = 6;
 
 #metric0
 char name[] = "pathCompletionMetric";

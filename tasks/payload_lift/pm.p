@@ -20,7 +20,7 @@ int minLimit = 150;
 int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
 
-int numFilters = 2;
+int numFilters = 3;
 int numMetrics = 7;
 enum selectionMode = req;
 
@@ -34,6 +34,12 @@ int max = 7;
 char class[] = "endPointFilter";
 int min = 1;
 int max = 1;
+
+// arms whose joints line up (roll joints in a row) count as DOFs but cannot hold the tool's
+// orientation along the path: every tool must move in all 6 directions (docs/operators.md)
+#filter2
+char class[] = "mobilityFilter";
+int min = 6;
 
 #metric0
 char name[] = "pathCompletionMetric";

@@ -47,12 +47,20 @@ TEST(ModuleDB, ParsesTextNamedInMessages) {
             "db.l:1:18: expected `nil` attachments in a module database entry, found list");
 }
 
+// an empty list is a database with nothing to insert or substitute: the pm then changes only
+// the kernel's parameters (tasks/arm_anchor)
+TEST(ModuleDB, EmptyListHasNoModules) {
+  EXPECT_TRUE(parse_module_db("; nothing\n()\n", "db.l").modules.empty());
+  EXPECT_TRUE(parse_module_db("nil", "db.l").modules.empty());
+  EXPECT_TRUE(read_module_db(D2K_SOURCE_DIR "/tasks/arm_anchor/moduleDB.l").modules.empty());
+}
+
 // each file's first line is `; expect: LINE:COL: message`
 TEST(ModuleDB, MalformedCorpus) {
   std::vector<std::filesystem::path> paths;
   for (const auto& entry : std::filesystem::directory_iterator(synth_data("bad"))) paths.push_back(entry.path());
   std::sort(paths.begin(), paths.end());
-  ASSERT_GE(paths.size(), 14u);
+  ASSERT_GE(paths.size(), 13u);
   for (const auto& path : paths) {
     SCOPED_TRACE(path.string());
     const std::string text = read_text_file(path.string());

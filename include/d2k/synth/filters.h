@@ -9,6 +9,7 @@
 
 #include "d2k/io/pfile.h"
 #include "d2k/model/configuration.h"
+#include "d2k/model/mechanism.h"
 #include "d2k/synth/pm_settings.h"
 
 namespace d2k {
@@ -23,6 +24,10 @@ class CfgFilter {
   virtual void read(const PFile& p, const std::string& ctx) = 0;
   // true when c passes; c must pass check_design
   virtual bool acceptable(const Configuration& c) const = 0;
+  // a filter that judges the built mechanism says so: the pm then instantiates a design that
+  // passed every acceptable(c) and asks acceptable(mech)
+  virtual bool judges_mechanism() const { return false; }
+  virtual bool acceptable(const Mechanism&) const { return true; }
 };
 
 // dofFilter: min <= effective DOFs <= max
@@ -47,6 +52,23 @@ class EndPointFilter : public CfgFilter {
 
   int min = 0;  // fewest end effectors
   int max = 0;  // most end effectors
+};
+
+// mobilityFilter (d2k's; not in Darwin2K): every tool can move in at least `min` independent
+// directions (tool_mobility: the generic rank of its Jacobian, 6 for a full pose). A chain
+// whose joints line up, e.g. roll joints in a row, counts its joints in dofFilter but cannot
+// follow a path that fixes the tool's orientation; this rejects it before a simulation.
+class MobilityFilter : public CfgFilter {
+ public:
+  const char* name() const override { return "mobilityFilter"; }
+  // int min (required, 0..6), int includeBase (default 0: a base's own joints, e.g. a rover's
+  // or a free flyer's, do not count)
+  void read(const PFile& p, const std::string& ctx) override;
+  bool acceptable(const Configuration&) const override { return true; }
+  bool judges_mechanism() const override { return true; }
+  bool acceptable(const Mechanism& mech) const override;
+  int min = 0;               // fewest independent tool directions, 0..6
+  bool include_base = false;
 };
 
 // moduleRedundancyFilter: no attachment may join an illegal pair
@@ -79,7 +101,8 @@ std::uint64_t count_dofs(const Configuration& c);
 // end effectors: tool modules, each times the number of paths from the base to it
 std::uint64_t count_end_points(const Configuration& c);
 
-// the registered class names: dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter
+// the registered class names: dofFilter, endPointFilter, endPointFiter, mobilityFilter,
+// moduleRedundancyFilter
 const std::vector<std::string>& cfg_filter_names();
 // a new filter of that class (not yet read), or nullptr when no filter has that name
 std::unique_ptr<CfgFilter> make_cfg_filter(const std::string& class_name);

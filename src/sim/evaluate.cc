@@ -82,6 +82,7 @@ class Simulation {
     relative_paths_ = std::any_of(t_.paths.begin(), t_.paths.end(),
                                   [](const TaskPath& p) { return p.spec.frame == PathFrame::relative; });
     completion_.assign(t_.paths.size(), 0.0);
+    start_distance_.assign(t_.paths.size(), std::numeric_limits<double>::infinity());
     if (trace_) start_trace();
   }
 
@@ -438,6 +439,7 @@ class Simulation {
     }
     mt[int(MetricId::PathError)].add(path_error, dt);
     mt[int(MetricId::OrientationError)].add(angle_error, dt);
+    approach_starts();
     double peak_sat = 0, cont_sat = 0, power = 0;
     for (size_t i = 0; i < actuated_.size(); ++i) {
       const int dof = actuated_[i];
@@ -499,6 +501,22 @@ class Simulation {
     return (beam_across2_.sqrt() * (beam_tip_deflection_ + beam_tip_slope_ * beam_reach2_.sqrt())).sum();
   }
 
+  // the TCP's distance to the start of a path (position only)
+  double distance_to_start(const TaskPath& p) {
+    Eigen::Vector3d start = p.spec.points[0].position;
+    if (auto fm = frame_of(p)) start = fm->pose * start;
+    return (site_pose(data_, d_.tcp_site[p.end_point]).translation() - start).norm();
+  }
+
+  // startDistanceMetric: the closest each following tool has come to its path's start
+  void approach_starts() {
+    for (size_t f = 0; f < followers_.size(); ++f) {
+      const size_t index = static_cast<size_t>(paths_[f] - t_.paths.data());
+      const double d = followers_[f].at_start() ? 0.0 : distance_to_start(*paths_[f]);
+      start_distance_[index] = std::min(start_distance_[index], d);
+    }
+  }
+
   void record_completion() {
     for (size_t f = 0; f < followers_.size(); ++f) {
       const size_t index = static_cast<size_t>(paths_[f] - t_.paths.data());
@@ -516,6 +534,14 @@ class Simulation {
     mt[int(MetricId::Collision)].add(static_cast<double>(collision_steps_), 0);
     mt[int(MetricId::JointLimit)].add(static_cast<double>(limit_steps_), 0);
     mt[int(MetricId::Dof)].add(d_.mechanism.num_dofs, 0);
+    // a path whose group never ran: where its tool ended up; a path for an end effector the
+    // design lacks adds nothing (the run stopped there, completion says so)
+    double start_distance = 0;
+    for (size_t i = 0; i < t_.paths.size(); ++i) {
+      if (!std::isinf(start_distance_[i])) start_distance += start_distance_[i];
+      else if (t_.paths[i].end_point < static_cast<int>(d_.tcp_site.size())) start_distance += distance_to_start(t_.paths[i]);
+    }
+    mt[int(MetricId::StartDistance)].add(start_distance, 0);
     // a run without a single following step still reports its per-step metrics
     for (auto& s : mt)
       if (s.count == 0) s.add(0, 0);
@@ -598,6 +624,7 @@ class Simulation {
   Eigen::VectorXd pid_qdot_, pid_q_, pid_qd_, pid_inertia_, pid_bias_, pid_peak_;
   bool relative_paths_ = false;     // some path moves with a body: refresh body velocities
   std::vector<double> completion_;  // per task path
+  std::vector<double> start_distance_;  // m per task path, startDistanceMetric; infinite before its group runs
   Eigen::MatrixXd jac_;  // 6 per path x nv: the stacked tool Jacobians the SRI solves with
   Eigen::Matrix<double, 6, Eigen::Dynamic> site_jac_;  // 6 x nv: one tool's, to check it is still
   Eigen::VectorXd xdot_, q_, qdot_, effort_;

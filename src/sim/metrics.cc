@@ -38,6 +38,9 @@ const std::array<MetricInfo, kNumMetrics>& metric_infos() {
        MetricMode::Max, "m s"},
       {MetricId::Dof, "dofMetric", "-", "degrees of freedom (sum of the modules' numDOFs)", false,
        MetricMode::None, ""},
+      {MetricId::StartDistance, "startDistanceMetric", "m",
+       "closest each tool came to the first via point of its path, summed over the paths; 0 once every path started",
+       false, MetricMode::None, ""},
   }};
   return all;
 }

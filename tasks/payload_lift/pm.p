@@ -21,7 +21,7 @@ int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
 
 int numFilters = 3;
-int numMetrics = 7;
+int numMetrics = 8;
 enum selectionMode = req;
 
 // five joints at least: the tool must stay pointing down while it moves in x, y and z
@@ -111,3 +111,14 @@ double afdi = -10;
 int priority = 0;
 char op[] = "<=";
 double thresh = 0;
+
+// shaping only (NOP): completion is 0 for every arm that never reaches the start of the path
+// (most early arms are too short or too weak to get there); this ranks them by how close
+// their tool came (startDistanceMetric, m; 10 cm closer doubles the fitness term)
+#metric7
+char name[] = "startDistanceMetric";
+double min = 0;
+double max = 2;
+double afdi = -0.1;
+int priority = 0;
+char op[] = "NOP";

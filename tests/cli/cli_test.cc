@@ -129,7 +129,8 @@ TEST(Cli, EvalPrintsEveryMetricAndChecksTrajectories) {
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_EQ(j["metrics"]["pathCompletionMetric"]["value"], 1.0);
   EXPECT_EQ(j["metrics"]["dofMetric"]["value"], 6.0);
-  EXPECT_EQ(j["metrics"].size(), 13u);
+  EXPECT_EQ(j["metrics"].size(), 14u);
+  EXPECT_EQ(j["metrics"]["startDistanceMetric"]["value"], 0.0);
   r = d2k_command("eval " + src + "/tasks/arm_path/eval.p " + src + "/tasks/arm_path/robot.l --compare " +
                   csv.string());
   EXPECT_EQ(r.status, 0) << r.out;

@@ -137,7 +137,7 @@ TEST(ModuleRedundancyFilter, ReadErrors) {
 
 TEST(CfgFilterRegistry, MakesFiltersByClassName) {
   EXPECT_EQ(cfg_filter_names(),
-            (std::vector<std::string>{"dofFilter", "endPointFilter", "endPointFiter", "moduleRedundancyFilter"}));
+            (std::vector<std::string>{"dofFilter", "endPointFilter", "endPointFiter", "mobilityFilter", "moduleRedundancyFilter"}));
   for (const std::string& name : cfg_filter_names()) {
     auto f = make_cfg_filter(name);
     ASSERT_TRUE(f) << name;
@@ -165,7 +165,8 @@ TEST(CfgFilterRegistry, MakesTheEnabledFiltersOfThePmSettings) {
 
   const PFile bad = PFile::parse("#filter0\nchar class[] = \"dof\";", "pm.p");
   EXPECT_EQ(error_of([&] { make_cfg_filters({{"filter0", "dof", true, 1}}, bad); }),
-            "pm.p:2:16: expected a cfgFilter class (dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter) "
+            "pm.p:2:16: expected a cfgFilter class (dofFilter, endPointFilter, endPointFiter, mobilityFilter, "
+            "moduleRedundancyFilter) "
             "for `class`, found `dof`");
 }
 

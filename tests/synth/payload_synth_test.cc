@@ -50,15 +50,15 @@ bool found_feasible_design(const std::string& log_file) {
   return false;
 }
 
-// the groups of tasks/payload_lift/pm.p: completion (with two shaping metrics), saturation, mass
+// the groups of tasks/payload_lift/pm.p: completion (with three shaping metrics), saturation, mass
 TEST(PayloadSynth, BundledPmFileHasCompletionSaturationAndMassGroups) {
   const PmSettings s = read_pm_settings(PFile::read(kBundledPm));
-  ASSERT_EQ(s.metrics.size(), 7u);
+  ASSERT_EQ(s.metrics.size(), 8u);
   const std::vector<int> groups = requirement_groups(s.metrics, s.selection_mode);
   const std::vector<std::string> names = {"pathCompletionMetric", "actuatorSaturationMetric", "timeMetric",
                                           "actuatorSaturationMetric", "massMetric", "collisionMetric",
-                                          "jointLimitMetric"};
-  const std::vector<int> expected_groups = {0, 0, 0, 1, 2, 0, 0};
+                                          "jointLimitMetric", "startDistanceMetric"};
+  const std::vector<int> expected_groups = {0, 0, 0, 1, 2, 0, 0, 0};
   for (size_t i = 0; i < names.size(); ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(s.metrics[i].name, names[i]);
@@ -74,7 +74,7 @@ TEST(PayloadSynth, BundledPmFileHasCompletionSaturationAndMassGroups) {
     EXPECT_EQ(s.metrics[i].op, Comparison::Le) << i;
     EXPECT_EQ(s.metrics[i].thresh, 0) << i;
   }
-  for (size_t i : {1u, 2u, 4u}) EXPECT_EQ(s.metrics[i].op, Comparison::Nop) << i;
+  for (size_t i : {1u, 2u, 4u, 7u}) EXPECT_EQ(s.metrics[i].op, Comparison::Nop) << i;
 }
 
 // success: a run of at most 96 evaluations (tests/data/payload_synth/pm.p) evaluates a design

@@ -23,6 +23,7 @@ enum class MetricId {
   JointLimit,             // jointLimitMetric
   LinkDeflection,         // linkDeflectionMetric
   Dof,                    // dofMetric
+  StartDistance,          // startDistanceMetric
   Count
 };
 constexpr int kNumMetrics = static_cast<int>(MetricId::Count);

@@ -145,7 +145,8 @@ RunResult read_run(const std::string& csv, const d2k::PmSettings& s, double opti
     if (!all.feasible(raw)) continue;
     r.lightest = std::min(r.lightest, raw[mass]);
     if (r.first_within < 0 && raw[mass] <= optimum * (1 + kWithin)) r.first_within = row;
-    if (r.first_optimum < 0 && raw[mass] <= optimum * (1 + 1e-12)) r.first_optimum = row;
+    // (the log holds 9 significant digits)
+    if (r.first_optimum < 0 && raw[mass] <= optimum * (1 + 1e-7)) r.first_optimum = row;
   }
   return r;
 }

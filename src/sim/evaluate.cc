@@ -501,11 +501,21 @@ class Simulation {
     return (beam_across2_.sqrt() * (beam_tip_deflection_ + beam_tip_slope_ * beam_reach2_.sqrt())).sum();
   }
 
-  // the TCP's distance to the start of a path (position only)
+  // the TCP's pose error to the start of a path, in m: the distance plus the angle scaled by
+  // the start point's tol / angleTol, so that a tool passing the point turned the wrong way
+  // is not counted as there
   double distance_to_start(const TaskPath& p) {
-    Eigen::Vector3d start = p.spec.points[0].position;
+    const ViaPoint& v = p.spec.points[0];
+    Pose start = Pose::Identity();
+    start.translation() = v.position;
+    start.linear() = v.orientation.normalized().toRotationMatrix();
     if (auto fm = frame_of(p)) start = fm->pose * start;
-    return (site_pose(data_, d_.tcp_site[p.end_point]).translation() - start).norm();
+    const Pose tcp = site_pose(data_, d_.tcp_site[p.end_point]);
+    const double angle = Eigen::AngleAxisd(tcp.linear().transpose() * start.linear()).angle();
+    // (validate(spec) makes both positive, from the point or the path)
+    const double tol = v.tol.value_or(p.spec.tol.value_or(0)), angle_tol = v.angle_tol.value_or(p.spec.angle_tol.value_or(0));
+    const double per_rad = angle_tol > 0 ? tol / angle_tol : 0;
+    return (tcp.translation() - start.translation()).norm() + per_rad * angle;
   }
 
   // startDistanceMetric: the closest each following tool has come to its path's start

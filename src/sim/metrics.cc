@@ -39,7 +39,7 @@ const std::array<MetricInfo, kNumMetrics>& metric_infos() {
       {MetricId::Dof, "dofMetric", "-", "degrees of freedom (sum of the modules' numDOFs)", false,
        MetricMode::None, ""},
       {MetricId::StartDistance, "startDistanceMetric", "m",
-       "closest each tool came to the first via point of its path, summed over the paths; 0 once every path started",
+       "closest each tool came to the pose of its path's first via point (distance + angle x tol / angleTol), summed over the paths; 0 once every path started",
        false, MetricMode::None, ""},
   }};
   return all;

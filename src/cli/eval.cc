@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "d2k/synth/design_log.h"
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/pfile.h"
@@ -63,7 +64,7 @@ int run_eval(const Args& args) {
   if (report_unused_variables(pfile, o.has("--strict")) > 0 && o.has("--strict")) {
     throw ReportedError("variables d2k does not read");
   }
-  const Configuration config = read_configuration(o.positional[1]);
+  const Configuration config = read_design(o.positional[1]);
   const ComponentDB db = read_component_db(o.get("--components", default_components_path()));
   const Design design = prepare_design(task, config, db);
   Workspace ws;

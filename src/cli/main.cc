@@ -19,7 +19,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"synth", "synthesize robots for a task: the population manager (default: the bundled arm task)",
        "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget N] [--search ga|random] [--quiet]\n"
-       "                 [--strict]\n"
+       "                 [--strict] [--force]\n"
        "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
@@ -32,8 +32,14 @@ const std::vector<Command>& commands() {
        "  rules end it), in place of the p-file's debugLimit, above or below it.\n"
        "  --search random: the baseline; every new design drawn from the kernels (same filters,\n"
        "  budget, logs and summary), to compare the GA against.\n"
-       "  After every batch DIR/checkpoint.json holds the run's state: --resume continues a run that\n"
-       "  was killed, losing only the designs in flight, and ends with the files the whole run gives.\n"
+       "  DIR/evaluations.csv has a row per evaluation (feasible_group: met its group's requirements;\n"
+       "  feasible_all: met every one), DIR/evaluation_seconds.csv each one's wall clock, and\n"
+       "  DIR/designs.l every evaluated design: DIR#N names design N (row N) for show, eval, export.\n"
+       "  A DIR that holds files is refused (exit 2) unless --force (removes only the files a run\n"
+       "  writes) or --resume. After every batch DIR/checkpoint.json (and checkpoint.jsonl) holds the\n"
+       "  run's state: --resume continues a run that was killed, losing only the designs in flight,\n"
+       "  and ends with the files the whole run gives. Ctrl-C or SIGTERM drops the batch in flight,\n"
+       "  prints the --resume command and exits 130 or 143; a second Ctrl-C exits at once.\n"
        "  Without PM.p it runs tasks/arm_path/pm.p. `d2k report DIR` makes a page of the run.\n",
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",
@@ -61,10 +67,12 @@ const std::vector<Command>& commands() {
        "  --strict: p-file variables d2k does not read are problems too.\n",
        run_check},
       {"show", "what a configuration becomes: modules, bodies, joints, ratings, end effectors, mass",
-       "usage: d2k show CFG.l [--components DB] [--json]\n"
+       "usage: d2k show CFG.l [--components DB] [--json] [--config]\n"
        "  Instantiates the configuration with the component catalog (default: the bundled\n"
        "  components/d2k.db) and lists modules, rigid bodies, joints with limits and actuator\n"
-       "  ratings, DOF count, end effectors and total mass.\n",
+       "  ratings, DOF count, end effectors and total mass. --config prints the configuration as a\n"
+       "  .l file. CFG.l may be RUN#N here and in eval, export and render: design N (row N of\n"
+       "  RUN/evaluations.csv) of the synth run in RUN, e.g. d2k show out#412 --config > d412.l\n",
        run_show},
       {"export", "write a configuration as MJCF for MuJoCo 2.2.2 and 3.x",
        "usage: d2k export CFG.l -o OUT.xml [--components DB] [--task TASK.p]\n"
@@ -109,7 +117,8 @@ void print_help() {
                "  1  a negative result: a check, comparison or design evaluation failed\n"
                "  2  bad input or usage (file:line:col and what was expected), or an output refused\n"
                "     (a link, a run folder another run holds)\n"
-               "  3  the operating system refused to write an output (its reason is printed)\n";
+               "  3  the operating system refused to write an output (its reason is printed)\n"
+               "  130, 143  d2k synth stopped by Ctrl-C (SIGINT) or SIGTERM; it prints how to resume\n";
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ struct RobotInput {
   Mechanism mechanism;
 };
 
-// reads positional[0] as a configuration, the catalog (--components or the bundled one), and
+// reads positional[0] as a configuration (a file, or RUN#N: design N of a synth run), the catalog (--components or the bundled one), and
 // instantiates the robot
 // @throws InputError for bad files, UsageError when no configuration is named
 RobotInput load_robot(const Options& o);

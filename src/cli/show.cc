@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "d2k/io/configuration_file.h"
 #include "d2k/model/module_type.h"
 #include "robot_input.h"
 
@@ -112,8 +113,13 @@ void print_text(const json& d) {
 }  // namespace
 
 int run_show(const Args& args) {
-  const Options o = parse_options(args, {"--components"}, {"--json"});
+  const Options o = parse_options(args, {"--components"}, {"--json", "--config"});
   const RobotInput r = load_robot(o);
+  // the configuration itself, e.g. a run's design N to keep as a .l file
+  if (o.has("--config")) {
+    std::cout << write_configuration(r.config);
+    return kOk;
+  }
   const json d = describe(r);
   if (o.has("--json")) {
     std::cout << d.dump(2) << "\n";

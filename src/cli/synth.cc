@@ -1,9 +1,15 @@
 // d2k synth: the population manager on a pm p-file (default: the bundled arm_path task).
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
 #include <climits>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
-#include <unistd.h>
 
 #include "commands.h"
 #include "d2k/io/pfile.h"
@@ -53,17 +59,63 @@ void check_strictly(const std::string& pm) {
   if (unknown > 0) throw ReportedError("variables d2k does not read");
 }
 
+// the signal that asked the run to stop; a second one ends the process at once (every file
+// the run writes is replaced atomically or checked on resume, so none is left damaged)
+std::atomic<int> g_interrupt{0};
+
+extern "C" void on_interrupt(int signal) {
+  if (g_interrupt.exchange(signal) != 0) _exit(128 + signal);
+}
+
+void catch_interrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sa.sa_flags = SA_RESTART;  // writes in progress go on; the run checks the flag between them
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// a word as the shell reads it back
+std::string shell_word(const std::string& w) {
+  const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./-+=:,@%", c);
+  });
+  if (plain) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// the stop: what the folder holds and the command that goes on; exit 128 + signal (130, 143)
+int report_interrupt(const RunInterrupted& e, const Options& o, const std::string& out) {
+  const char* name = e.signal == SIGINT ? "SIGINT" : e.signal == SIGTERM ? "SIGTERM" : "a signal";
+  if (!e.checkpointed) {
+    std::fprintf(stderr, "\nd2k synth: stopped by %s before the first batch was checkpointed: nothing to resume; "
+                         "start the run again with --force\n", name);
+    return 128 + e.signal;
+  }
+  std::string cmd = "d2k synth --resume --out " + shell_word(out);
+  if (o.values.count("--threads")) cmd += " --threads " + shell_word(o.get("--threads"));
+  if (o.has("--quiet")) cmd += " --quiet";
+  std::fprintf(stderr, "\nd2k synth: stopped by %s; the batch in flight was dropped and %s/checkpoint.json holds "
+                       "%lld evaluations\nresume with: %s\n", name, out.c_str(), static_cast<long long>(*e.checkpointed),
+               cmd.c_str());
+  return 128 + e.signal;
+}
+
 }  // namespace
 
 int run_synth(const Args& args) {
   const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget", "--search"},
-                                  {"--quiet", "--resume", "--strict"});
+                                  {"--quiet", "--resume", "--strict", "--force"});
   if (o.positional.size() > 1) throw UsageError("expected at most one pm p-file");
   const bool resume = o.has("--resume");
   if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget") ||
                  o.values.count("--search"))) {
     throw UsageError("--resume continues the run in --out with its own pm file, seed, budget and search: give only --out, --threads, --quiet");
   }
+  if (resume && o.has("--force")) throw UsageError("expected --resume or --force, found both");
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
   SynthOptions so;
   so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0, kMaxThreads));
@@ -77,8 +129,16 @@ int run_synth(const Args& args) {
   const std::string search = o.get("--search", "ga");
   if (search != "ga" && search != "random") throw UsageError("expected --search ga or --search random, found " + search);
   so.random_search = search == "random";
+  so.force = o.has("--force");
   if (o.positional.empty() && !resume) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
-  const SynthSummary s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);
+  catch_interrupts();
+  so.interrupt = &g_interrupt;
+  SynthSummary s;
+  try {
+    s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);
+  } catch (const RunInterrupted& e) {
+    return report_interrupt(e, o, so.out_dir);
+  }
   if (so.progress && isatty(2)) std::fprintf(stderr, "\n");
   std::printf("stopped: %s\n", s.stop.c_str());
   std::printf("%lld evaluations in %.1f s (%.0f/s on %d threads; evaluation %.0f%% of thread time)\n",

@@ -71,7 +71,7 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, errno);
 }
 
-void append_to_file(const std::string& path, const std::string& text) {
+void append_to_file(const std::string& path, const std::string& text, bool sync) {
   // O_NONBLOCK: a FIFO planted at path fails at once instead of waiting for a reader
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
   if (fd < 0 && errno == ELOOP) refuse_link(path, "a file d2k writes");
@@ -86,7 +86,7 @@ void append_to_file(const std::string& path, const std::string& text) {
     ::close(fd);
     throw not_regular();
   }
-  const bool written = write_all(fd, text);
+  const bool written = write_all(fd, text) && (!sync || ::fdatasync(fd) == 0);
   const int err = errno;
   ::close(fd);
   if (!written) throw IoError("append to", path, err);

@@ -29,7 +29,8 @@ std::vector<Field> split(const std::string& line) {
   return fields;
 }
 
-constexpr const char* kLeading[] = {"index", "birth", "group", "status", "feasible"};
+constexpr const char* kLeading[] = {"index", "birth", "group", "status", "feasible_group", "feasible_all"};
+constexpr size_t kLeadingCount = sizeof kLeading / sizeof kLeading[0];
 
 class Parser {
  public:
@@ -37,26 +38,26 @@ class Parser {
 
   void header(const std::string& line) {
     const std::vector<Field> f = split(line);
-    for (size_t i = 0; i < 5; ++i) {
+    for (size_t i = 0; i < kLeadingCount; ++i) {
       if (i >= f.size() || f[i].text != kLeading[i]) {
         fail(1, i < f.size() ? f[i].column : static_cast<int>(line.size()) + 1,
              std::string("expected column `") + kLeading[i] + "`", i < f.size() ? f[i].text : "");
       }
     }
     const Field& last = f.back();
-    if (f.size() < 6 || last.text != "reason") fail(1, last.column, "expected the last column `reason`", last.text);
+    if (f.size() <= kLeadingCount || last.text != "reason") fail(1, last.column, "expected the last column `reason`", last.text);
     size_t end = f.size() - 1;
-    if (end > 5 && f[end - 1].text == "modules") {
+    if (end > kLeadingCount && f[end - 1].text == "modules") {
       log_.has_modules = true;
       --end;
     }
-    for (size_t i = 5; i < end; ++i) {
+    for (size_t i = kLeadingCount; i < end; ++i) {
       if (f[i].text.empty()) fail(1, f[i].column, "expected a metric name", "");
       log_.metrics.push_back(f[i].text);
     }
     if (log_.metrics.size() > kMaxRunLogMetrics) {
-      fail(1, f[5 + kMaxRunLogMetrics].column,
-           "expected at most " + std::to_string(kMaxRunLogMetrics) + " metric columns", f[5 + kMaxRunLogMetrics].text);
+      fail(1, f[kLeadingCount + kMaxRunLogMetrics].column,
+           "expected at most " + std::to_string(kMaxRunLogMetrics) + " metric columns", f[kLeadingCount + kMaxRunLogMetrics].text);
     }
     fields_ = f.size();
   }
@@ -72,9 +73,11 @@ class Parser {
     r.group = static_cast<int>(integer(f[2], n, "a requirement group", 0, 1000000));
     if (f[3].text != "ok" && f[3].text != "failed") fail(n, f[3].column, "expected status `ok` or `failed`", f[3].text);
     r.ok = f[3].text == "ok";
-    if (f[4].text != "0" && f[4].text != "1") fail(n, f[4].column, "expected feasible `0` or `1`", f[4].text);
+    for (size_t k : {4, 5})
+      if (f[k].text != "0" && f[k].text != "1") fail(n, f[k].column, std::string("expected ") + kLeading[k] + " `0` or `1`", f[k].text);
     r.feasible = f[4].text == "1";
-    for (size_t m = 0; m < log_.metrics.size(); ++m) r.metrics.push_back(number(f[5 + m], n, log_.metrics[m]));
+    r.feasible_all = f[5].text == "1";
+    for (size_t m = 0; m < log_.metrics.size(); ++m) r.metrics.push_back(number(f[kLeadingCount + m], n, log_.metrics[m]));
     if (log_.has_modules) {
       const Field& mods = f[fields_ - 2];
       std::string word;
@@ -95,7 +98,7 @@ class Parser {
   }
 
   RunLog take() {
-    if (fields_ == 0) throw InputError({file_, 1, 1}, "expected the header line `index,birth,group,status,feasible,...`, found end of file");
+    if (fields_ == 0) throw InputError({file_, 1, 1}, "expected the header line `index,birth,group,status,feasible_group,feasible_all,...`, found end of file");
     return std::move(log_);
   }
 

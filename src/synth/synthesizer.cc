@@ -24,6 +24,8 @@
 #include "d2k/sim/task.h"
 #include "d2k/synth/checkpoint.h"
 #include "d2k/synth/checkpoint_check.h"
+#include "d2k/synth/checkpoint_journal.h"
+#include "d2k/synth/design_log.h"
 #include "d2k/synth/design_rules.h"
 #include "d2k/synth/filters.h"
 #include "d2k/synth/module_db.h"
@@ -47,6 +49,9 @@ constexpr std::uint64_t kCreateStream = 0, kDeleteStream = 1ull << 62;
 constexpr int kMaxInitialInsertions = 8;
 // designs made with none valid after which creation gives up, whatever creationTimeout says
 constexpr int kHopelessCreations = 100000;
+// each evaluation's wall clock, by index (apart from evaluations.csv, which it would make
+// depend on the machine and the thread count)
+constexpr char kSecondsLogName[] = "evaluation_seconds.csv";
 
 std::string fixed(double v, int digits = 4) {
   char buf[64];
@@ -90,7 +95,8 @@ class Synthesizer {
     apply_budget();
     threads_ = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
     workspaces_.resize(threads_);
-    if (!folder_) folder_ = std::make_unique<RunFolder>(opt_.out_dir);
+    if (!folder_) folder_ = std::make_unique<RunFolder>(opt_.out_dir, opt_.force ? FolderUse::Replace : FolderUse::New);
+    writer_.emplace(*folder_);
     // the settings beside the results, for `d2k report` (metric directions, thresholds); the
     // text read, not the file copied, so that a link at OUT/pm.p is refused, not followed
     std::error_code ec;
@@ -100,12 +106,17 @@ class Synthesizer {
 
   SynthSummary run() {
     start_ = Clock::now();
+    if (resume_) checkpointed_ = resume_->evaluations;
+    stop_if_interrupted();
     RequirementTracker tracker = resume_ ? restore(*resume_) : RequirementTracker(s_);
     tracker_ = &tracker;
+    if (resume_) writer_->resume_from(*resume_);
     if (!resume_) {
-      std::string header = "index,birth,group,status,feasible";
+      std::string header = "index,birth,group,status,feasible_group,feasible_all";
       for (const auto& m : s_.metrics) header += "," + metric_column(m);
       folder_->write("evaluations.csv", header + ",modules,reason\n");
+      folder_->write(kSecondsLogName, "index,seconds\n");
+      folder_->write(kDesignLogName, "");
       read_initial_population();
       save_checkpoint();
     }
@@ -118,7 +129,7 @@ class Synthesizer {
         decimate_to_pop_size(Rng::derive(seed_, kDeleteStream));
         if (s_.save_after_decimation) write_population("init.l", pop_);
         phase_ = RunPhase::Steady;
-        save_checkpoint();
+        save_checkpoint(true);
       }
     }
     while (!stop_) steady_batch();
@@ -245,6 +256,7 @@ class Synthesizer {
                                     " designs made from the kernels and the module database passed");
       }
       creation_progress(batch.size());
+      if ((creation_tries_ & 63) == 0) stop_if_interrupted();
       const std::uint64_t birth = next_birth_++;
       Configuration c = create(birth);
       if (acceptable(c, batch)) batch.push_back(Individual{std::move(c), {}, birth, false, ""});
@@ -391,7 +403,7 @@ class Synthesizer {
     write_population("pop.l", pop_);
     write_optimal("optimal.l");
     phase_ = RunPhase::Finished;
-    save_checkpoint();
+    save_checkpoint(true);
     SynthSummary sum = summary(*stop_);
     sum.designs = export_optimal(sum);
     for (const ExportedDesign& d : sum.designs) {
@@ -403,27 +415,28 @@ class Synthesizer {
     return sum;
   }
 
-  std::string log_path() const { return (fs::path(opt_.out_dir) / "evaluations.csv").string(); }
-
   // evaluations.csv gets the rows of the evaluations since the last flush
   void flush_log() {
     if (log_.empty()) return;
     folder_->append("evaluations.csv", log_);
+    folder_->append(kSecondsLogName, seconds_log_);
+    folder_->append(kDesignLogName, designs_log_);
     log_.clear();
+    seconds_log_.clear();
+    designs_log_.clear();
   }
 
-  // the commit point of a batch: the log rows first, then the state that counts them
-  void save_checkpoint() {
+  // the commit point of a batch: the log rows first, then the state that counts them (a
+  // journal record, or with snapshot a whole new checkpoint.json)
+  void save_checkpoint(bool snapshot = false) {
     flush_log();
-    Checkpoint c;
+    CheckpointState c;
     c.pm_file = pm_file_;
     c.pm_hash = text_hash(pm_text_);
     c.seed = seed_;
     c.budget = opt_.budget;
     c.random_search = opt_.random_search;
     c.phase = phase_;
-    c.population = pop_;
-    c.pending = pending_;
     c.next_birth = next_birth_;
     c.creation_tries = creation_tries_;
     c.evaluations = evaluations_;
@@ -434,7 +447,8 @@ class Synthesizer {
     c.evaluation_seconds = eval_seconds_;
     c.stop = stop_.value_or("");
     c.first_feasible_all = first_feasible_all_;
-    folder_->write("checkpoint.json", checkpoint_text(c));
+    writer_->commit(c, pop_, pending_, snapshot);
+    checkpointed_ = evaluations_;
   }
 
   // the state of a checkpoint, checked against this run's settings; evaluations.csv cut to the
@@ -461,15 +475,25 @@ class Synthesizer {
     first_feasible_all_ = c.first_feasible_all;
     rebuild_hashes();
     // the header and the rows the checkpoint counts; rows of the batch in flight go
-    const std::string text = read_text_file(log_path());
+    cut_rows("evaluations.csv", c.evaluations, bad);
+    cut_rows(kSecondsLogName, c.evaluations, bad);
+    const std::string designs = read_text_file(folder_->path(kDesignLogName), kMaxPopulationFileBytes);
+    const std::string kept = design_log_prefix(designs, c.evaluations, folder_->path(kDesignLogName));
+    if (kept.size() != designs.size()) folder_->write(kDesignLogName, kept);
+    return RequirementTracker(s_, c.tracker);
+  }
+
+  // a CSV log cut to its header and `rows` rows
+  template <class Bad>
+  void cut_rows(const std::string& name, std::int64_t rows, const Bad& bad) {
+    const std::string text = read_text_file(folder_->path(name), kMaxPopulationFileBytes);
     size_t end = 0;
-    for (std::int64_t row = 0; row <= c.evaluations; ++row) {
+    for (std::int64_t row = 0; row <= rows; ++row) {
       const size_t nl = text.find('\n', end);
-      if (nl == std::string::npos) bad(std::to_string(c.evaluations) + " rows in " + log_path());
+      if (nl == std::string::npos) bad(std::to_string(rows) + " rows in " + folder_->path(name));
       end = nl + 1;
     }
-    if (end != text.size()) folder_->write("evaluations.csv", text.substr(0, end));
-    return RequirementTracker(s_, c.tracker);
+    if (end != text.size()) folder_->write(name, text.substr(0, end));
   }
 
   double elapsed() const { return elapsed_before_ + std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -485,6 +509,7 @@ class Synthesizer {
     std::vector<double> seconds(threads_, 0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
     for (int i = 0; i < n; ++i) {
+      if (interrupted()) continue;  // the batch is dropped: no evaluation begins
       const auto e0 = Clock::now();
       Individual& ind = batch[i];
       Workspace& ws = workspaces_[omp_get_thread_num()];
@@ -499,9 +524,21 @@ class Synthesizer {
         ind.failed = true;
         ind.reason = ex.what();
       }
-      seconds[omp_get_thread_num()] += std::chrono::duration<double>(Clock::now() - e0).count();
+      ind.seconds = std::chrono::duration<double>(Clock::now() - e0).count();
+      seconds[omp_get_thread_num()] += ind.seconds;
     }
     for (double s : seconds) eval_seconds_ += s;
+    stop_if_interrupted();
+  }
+
+  bool interrupted() const { return opt_.interrupt && opt_.interrupt->load() != 0; }
+
+  // Ctrl-C or SIGTERM: the state on disk is the last whole batch's; whatever happened since
+  // (the batch in flight) is dropped, as a kill would, and done again on resume
+  void stop_if_interrupted() const {
+    if (!interrupted()) return;
+    folder_->remove_temporaries();
+    throw RunInterrupted(opt_.interrupt->load(), checkpointed_);
   }
 
   // counts an evaluation with the requirement tracker and logs it
@@ -512,7 +549,7 @@ class Synthesizer {
     const TrackerEvent ev = tracker_->observe(evaluations_, ind.raw);
     const bool feasible = tracker_->scoring().feasible(ind.raw);
     log_ += std::to_string(evaluations_) + "," + std::to_string(ind.birth) + "," + std::to_string(tracker_->group()) + "," +
-            (ind.failed ? "failed" : "ok") + "," + (feasible ? "1" : "0");
+            (ind.failed ? "failed" : "ok") + "," + (feasible ? "1" : "0") + "," + (feasible_all ? "1" : "0");
     for (double v : ind.raw) log_ += "," + (std::isnan(v) ? std::string("nan") : fixed(v, 9));
     // the module types, for `d2k report`'s module usage
     log_ += ",";
@@ -521,6 +558,9 @@ class Synthesizer {
     for (char& ch : reason)
       if (ch == ',' || ch == '\n') ch = ';';
     log_ += "," + reason + "\n";
+    // wall seconds apart, so that evaluations.csv is the same whatever the thread count
+    seconds_log_ += std::to_string(evaluations_) + "," + fixed(ind.seconds, 6) + "\n";
+    designs_log_ += design_log_entry(evaluations_, ind);
     ++evaluations_;
     if (ev.stop) stop_ = stop_text(*ev.stop);
     return ev;
@@ -687,7 +727,10 @@ class Synthesizer {
   // that cannot be built goes without its .xml)
   std::vector<ExportedDesign> export_optimal(const SynthSummary& sum) {
     std::vector<ExportedDesign> out;
+    // an earlier run's (or session's) designs go: optimal/ holds this set only
+    folder_->clear_optimal();
     for (size_t member : sum.optimal) {
+      stop_if_interrupted();
       const Individual& ind = pop_[member];
       ExportedDesign e;
       e.member = member;
@@ -740,6 +783,7 @@ class Synthesizer {
   PFile pfile_;
   std::string pm_file_;  // absolute
   std::unique_ptr<RunFolder> folder_;
+  std::optional<CheckpointWriter> writer_;  // of folder_
   PmSettings s_;
   std::uint64_t seed_ = 1;  // the run's: --seed, else randomSeed, else 1
   std::vector<std::unique_ptr<CfgFilter>> filters_;
@@ -766,11 +810,14 @@ class Synthesizer {
   std::int64_t evaluations_ = 0;
   std::optional<std::string> stop_;
   std::int64_t last_pop_log_ = -1, last_optimal_log_ = -1;
-  std::string log_;  // evaluations.csv rows not yet flushed
+  std::string log_;          // evaluations.csv rows not yet flushed
+  std::string seconds_log_;  // evaluation_seconds.csv rows not yet flushed
+  std::string designs_log_;  // designs.l entries not yet flushed
   double eval_seconds_ = 0;
   double next_report_ = 0;  // s since start: next progress line when not on a terminal
   Clock::time_point start_;
   double elapsed_before_ = 0;  // s of the run before a resume
+  std::optional<std::int64_t> checkpointed_;  // evaluations the checkpoint on disk holds
 };
 
 }  // namespace
@@ -780,14 +827,14 @@ SynthSummary synthesize(const std::string& pm_file, const SynthOptions& options)
 }
 
 SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& options) {
-  const std::string path = (fs::path(out_dir) / "checkpoint.json").string();
+  const std::string path = (fs::path(out_dir) / kCheckpointName).string();
   if (!fs::exists(path)) {
     throw InputError({path, 0, 0}, "expected the checkpoint of a d2k synth run, found no file (a run killed before "
                                    "its first batch has nothing to resume: start it again)");
   }
   // locked before the checkpoint is read and anything in the folder changes
-  auto folder = std::make_unique<RunFolder>(out_dir);
-  Checkpoint c = read_checkpoint(path);
+  auto folder = std::make_unique<RunFolder>(out_dir, FolderUse::Resume);
+  Checkpoint c = read_checkpoint(out_dir);
   if (c.pm_hash != text_hash(read_text_file(c.pm_file))) {
     throw InputError({path, 0, 0}, "expected the pm p-file " + c.pm_file + " unchanged since the run began");
   }

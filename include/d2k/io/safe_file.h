@@ -19,9 +19,10 @@ inline constexpr char kTempMarker[] = ".d2k-tmp.";
 // @throws IoError with the OS's reason (an empty path is named as such)
 void write_file_atomically(const std::string& path, const std::string& contents);
 
-// appends text to a regular file with one write(2), creating it when missing
+// appends text to a regular file with one write(2), creating it when missing; with sync,
+// fdatasync'ed before it returns
 // @throws InputError when path is a link or not a regular file; IoError when the OS refuses
-void append_to_file(const std::string& path, const std::string& text);
+void append_to_file(const std::string& path, const std::string& text, bool sync = false);
 
 // refuses a path that is a symbolic link (what names its role, e.g. "a file d2k writes")
 // @throws InputError naming path

@@ -1,6 +1,7 @@
 // The evaluation log of a synthesis run (DIR/evaluations.csv, written by the pm): one row per
-// evaluation, in evaluation order. Columns: index, birth, group, status, feasible, one per pm
-// metric (name, or name.MODE), optionally modules (the design's module types), reason.
+// evaluation, in evaluation order. Columns: index, birth, group, status, feasible_group,
+// feasible_all, one per pm metric (name, or name.MODE), optionally modules (the design's module
+// types), reason.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +19,8 @@ struct RunLogRow {
   std::uint64_t birth = 0;           // creation index of the design
   int group = 0;                     // requirement group after this evaluation
   bool ok = false;                   // status `ok`; false for `failed`
-  bool feasible = false;             // met the requirements of its group
+  bool feasible = false;             // met the requirements of its group (feasible_group)
+  bool feasible_all = false;         // met every requirement of every group
   std::vector<double> metrics;       // raw values in the pm's metric order; NaN when failed
   std::vector<std::string> modules;  // module types in configuration order (empty without the column)
   std::string reason;                // why a failed or incomplete evaluation stopped

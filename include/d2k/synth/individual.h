@@ -15,6 +15,7 @@ struct Individual {
   std::uint64_t birth = 0;  // creation index
   bool failed = false;
   std::string reason;       // of a failed or incomplete evaluation
+  double seconds = 0;       // wall clock of its evaluation (not kept in checkpoints)
 };
 
 }  // namespace d2k

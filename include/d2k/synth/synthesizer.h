@@ -4,7 +4,9 @@
 // a fixed size, so the same seed gives the same files whatever the thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
 #include <functional>
 #include <map>
 #include <optional>
@@ -25,6 +27,19 @@ struct SynthOptions {
   std::optional<int> budget;    // evaluations at most, in place of debugLimit (and of maxIndividuals when smaller)
   bool progress = true;         // live progress line on stderr
   bool random_search = false;   // baseline: every new design drawn from the kernels, no GA
+  bool force = false;           // --force: replace an earlier run's files in out_dir (else refused)
+  // set (to a signal number) when the run is asked to stop: the batch in flight is dropped
+  // and synthesize throws RunInterrupted; read from the evaluation threads too
+  const std::atomic<int>* interrupt = nullptr;
+};
+
+// a run stopped by SynthOptions::interrupt: its folder holds the state after the last whole
+// batch (resume_synthesis goes on from there) and no temporaries
+struct RunInterrupted : std::runtime_error {
+  RunInterrupted(int signal, std::optional<std::int64_t> checkpointed)
+      : std::runtime_error("interrupted"), signal(signal), checkpointed(checkpointed) {}
+  int signal;                                // the value interrupt held
+  std::optional<std::int64_t> checkpointed;  // evaluations the checkpoint holds; none: no checkpoint yet
 };
 
 // designs created per batch: fixed, so results do not depend on the thread count

@@ -148,7 +148,7 @@ int run_synth(const Args& args) {
   std::printf("requirement group %d (of 0..%d); feasibly-optimal set of %zu\n", s.group, s.last_group, s.optimal.size());
   std::printf("%s\n", run_verdict(s).c_str());
   std::printf("%s", optimal_table(s).c_str());
-  std::printf("wrote %s/summary.json, pop.l, optimal.l, evaluations.csv and %zu files in %s/optimal/\n",
+  std::printf("wrote %s/summary.json, pop.l, optimal.l, evaluations.csv, designs.l and %zu files in %s/optimal/\n",
               so.out_dir.c_str(), s.exported.size(), so.out_dir.c_str());
   if (!s.designs.empty()) {
     const ExportedDesign& first = s.designs.front();

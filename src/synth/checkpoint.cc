@@ -7,8 +7,7 @@ namespace {
 
 using nlohmann::json;
 
-// 2: the journal's commit number; runs of version 1 are not resumed
-constexpr int kVersion = 2;
+constexpr int kVersion = 1;
 
 const char* phase_name(RunPhase p) {
   switch (p) {
@@ -67,7 +66,8 @@ CheckpointState read_state(const json& j, const Reader& r) {
   else if (phase == "steady") c.phase = RunPhase::Steady;
   else if (phase == "finished") c.phase = RunPhase::Finished;
   else r.fail_value("/phase", "initial, steady or finished", j["phase"]);
-  c.commit = r.integer(j, "", "commit", 0, INT64_MAX);
+  // absent in checkpoints written before the journal: no record follows them
+  if (j.contains("commit")) c.commit = r.integer(j, "", "commit", 0, INT64_MAX);
   c.next_birth = static_cast<std::uint64_t>(r.integer(j, "", "nextBirth", 0, INT64_MAX));
   c.creation_tries = static_cast<int>(r.integer(j, "", "creationTries", 0, INT_MAX));
   c.evaluations = r.integer(j, "", "evaluations", 0, INT64_MAX);
@@ -84,7 +84,8 @@ CheckpointState read_state(const json& j, const Reader& r) {
   c.elapsed_seconds = r.seconds(j, "", "elapsedSeconds");
   c.evaluation_seconds = r.seconds(j, "", "evaluationSeconds");
   c.stop = r.text(j, "", "stop");
-  if (!r.at(j, "", "firstFeasibleAll").is_null()) {
+  // absent in checkpoints of runs begun before summary.json existed
+  if (j.contains("firstFeasibleAll") && !j["firstFeasibleAll"].is_null()) {
     c.first_feasible_all = r.integer(j, "", "firstFeasibleAll", 0, INT64_MAX);
   }
   return c;

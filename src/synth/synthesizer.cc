@@ -97,10 +97,6 @@ class Synthesizer {
     workspaces_.resize(threads_);
     if (!folder_) folder_ = std::make_unique<RunFolder>(opt_.out_dir, opt_.force ? FolderUse::Replace : FolderUse::New);
     writer_.emplace(*folder_);
-    // the settings beside the results, for `d2k report` (metric directions, thresholds); the
-    // text read, not the file copied, so that a link at OUT/pm.p is refused, not followed
-    std::error_code ec;
-    if (!fs::equivalent(pm_file, folder_->path("pm.p"), ec)) folder_->write("pm.p", pm_text_);
     pm_file_ = fs::absolute(pm_file).lexically_normal().string();
   }
 
@@ -111,15 +107,7 @@ class Synthesizer {
     RequirementTracker tracker = resume_ ? restore(*resume_) : RequirementTracker(s_);
     tracker_ = &tracker;
     if (resume_) writer_->resume_from(*resume_);
-    if (!resume_) {
-      std::string header = "index,birth,group,status,feasible_group,feasible_all";
-      for (const auto& m : s_.metrics) header += "," + metric_column(m);
-      folder_->write("evaluations.csv", header + ",modules,reason\n");
-      folder_->write(kSecondsLogName, "index,seconds\n");
-      folder_->write(kDesignLogName, "");
-      read_initial_population();
-      save_checkpoint();
-    }
+    else begin_run();
     if (phase_ == RunPhase::Initial) {
       evaluate_initial_population();
       if (s_.save_and_quit_after_creation && !stop_) {
@@ -137,6 +125,21 @@ class Synthesizer {
   }
 
  private:
+  // a new run's first files and checkpoint; an input error stops it before it writes anything
+  void begin_run() {
+    read_initial_population();
+    // the settings beside the results, for `d2k report` (metric directions, thresholds); the
+    // text read, not the file copied, so that a link at OUT/pm.p is refused, not followed
+    std::error_code ec;
+    if (!fs::equivalent(pm_file_, folder_->path("pm.p"), ec)) folder_->write("pm.p", pm_text_);
+    std::string header = "index,birth,group,status,feasible_group,feasible_all";
+    for (const auto& m : s_.metrics) header += "," + metric_column(m);
+    folder_->write("evaluations.csv", header + ",modules,reason\n");
+    folder_->write(kSecondsLogName, "index,seconds\n");
+    folder_->write(kDesignLogName, "");
+    save_checkpoint();
+  }
+
   // --budget stands for debugLimit, and for maxIndividuals where that counts every evaluation
   void apply_budget() {
     if (!opt_.budget) return;

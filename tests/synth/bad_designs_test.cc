@@ -29,14 +29,14 @@ std::vector<Row> rows(const std::string& csv) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "index,birth,group,status,feasible,pathCompletionMetric,collisionMetric,massMetric,modules,reason");
+  EXPECT_EQ(line, "index,birth,group,status,feasible_group,feasible_all,pathCompletionMetric,collisionMetric,massMetric,modules,reason");
   while (std::getline(in, line)) {
     std::vector<std::string> cols;
     std::istringstream l(line);
     for (std::string c; std::getline(l, c, ',');) cols.push_back(c);
     if (line.back() == ',') cols.emplace_back();
-    EXPECT_EQ(cols.size(), 10u) << line;
-    if (cols.size() == 10) out.push_back({cols[3], cols[6], cols[9]});
+    EXPECT_EQ(cols.size(), 11u) << line;
+    if (cols.size() == 11) out.push_back({cols[3], cols[7], cols[10]});
   }
   return out;
 }

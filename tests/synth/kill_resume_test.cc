@@ -1,6 +1,6 @@
 // Crash and resume: `d2k synth` killed with SIGKILL at random moments never leaves a damaged
 // file, and `d2k synth --resume` (killed again, sometimes) ends with the very files of the
-// uninterrupted run: pop.l, optimal.l, init.l and evaluations.csv byte for byte.
+// uninterrupted run: pop.l, optimal.l, init.l, evaluations.csv and designs.l byte for byte.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,19 +10,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
 #include "d2k/io/safe_file.h"
-#include "d2k/synth/checkpoint.h"
+#include "d2k/synth/checkpoint_journal.h"
 
 namespace d2k {
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kPm = D2K_SOURCE_DIR "/tests/data/synth_run/pm.p";
-const char* const kFiles[] = {"pop.l", "optimal.l", "init.l", "evaluations.csv"};
+const char* const kFiles[] = {"pop.l", "optimal.l", "init.l", "evaluations.csv", "designs.l"};
 
 pid_t start(const std::vector<std::string>& args) {
   std::fflush(stdout);  // or the child writes our buffer again
@@ -46,31 +47,34 @@ struct KillPlan {
 
 std::int64_t checkpointed(const fs::path& dir) {
   try {
-    return read_checkpoint((dir / "checkpoint.json").string()).evaluations;
+    return read_checkpoint(dir.string()).evaluations;
   } catch (const InputError&) {
     return -1;  // not written yet
   }
 }
 
-// checkpointed(), parsing the file only when it was replaced: the watch must not take the CPU
+// checkpointed(), parsing the files only when one changed: the watch must not take the CPU
 // from the run it watches (under the sanitizers a parse costs milliseconds)
 class CheckpointWatch {
  public:
-  explicit CheckpointWatch(fs::path dir) : file_(std::move(dir) / "checkpoint.json") {}
+  explicit CheckpointWatch(fs::path dir) : dir_(std::move(dir)) {}
   std::int64_t evaluations() {
-    std::error_code ec;
-    const auto t = fs::last_write_time(file_, ec);
+    std::error_code ec, ec2;
+    const auto t = fs::last_write_time(dir_ / "checkpoint.json", ec);
+    const auto size = fs::file_size(dir_ / "checkpoint.jsonl", ec2);
     if (ec) return -1;
-    if (t != seen_) {
+    if (t != seen_ || (!ec2 && size != journal_size_)) {
       seen_ = t;
-      evaluations_ = checkpointed(file_.parent_path());
+      journal_size_ = ec2 ? 0 : size;
+      evaluations_ = checkpointed(dir_);
     }
     return evaluations_;
   }
 
  private:
-  fs::path file_;
+  fs::path dir_;
   fs::file_time_type seen_{};
+  std::uintmax_t journal_size_ = 0;
   std::int64_t evaluations_ = -1;
 };
 
@@ -93,6 +97,12 @@ int finish(pid_t pid, const fs::path& dir, std::optional<KillPlan> plan) {
 
 constexpr int kBudget = 100;
 
+// a run started again in a folder an earlier start left files in
+std::vector<std::string> force(std::vector<std::string> args) {
+  args.push_back("--force");
+  return args;
+}
+
 std::vector<std::string> run_args(const std::string& dir) {
   return {"synth", kPm, "--seed", "5", "--budget", std::to_string(kBudget), "--threads", "2", "--out", dir, "--quiet"};
 }
@@ -101,7 +111,7 @@ std::vector<std::string> run_args(const std::string& dir) {
 // evaluations.csv holds at least the rows it counts, each with every column
 void expect_whole_files(const fs::path& dir) {
   if (!fs::exists(dir / "checkpoint.json")) return;  // killed before the first batch
-  const Checkpoint c = read_checkpoint((dir / "checkpoint.json").string());
+  const Checkpoint c = read_checkpoint(dir.string());
   for (const char* f : {"pop.l", "optimal.l", "init.l"}) {
     if (fs::exists(dir / f)) {
       EXPECT_NO_THROW(read_population((dir / f).string())) << f;
@@ -123,6 +133,23 @@ void expect_whole_files(const fs::path& dir) {
     begin = nl + 1;
   }
   EXPECT_GE(rows, c.evaluations);
+}
+
+// every row of evaluation_seconds.csv is an index in order and a time of at least 0
+void expect_seconds_rows(const fs::path& dir, std::int64_t evaluations) {
+  std::istringstream in(read_text_file((dir / "evaluation_seconds.csv").string()));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "index,seconds");
+  std::int64_t n = 0;
+  while (std::getline(in, line)) {
+    const size_t comma = line.find(',');
+    ASSERT_NE(comma, std::string::npos) << line;
+    EXPECT_EQ(line.substr(0, comma), std::to_string(n)) << line;
+    EXPECT_GE(std::stod(line.substr(comma + 1)), 0) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, evaluations);
 }
 
 TEST(KillAndResume, ResumedRunsEndWithTheUninterruptedRunsFiles) {
@@ -153,13 +180,14 @@ TEST(KillAndResume, ResumedRunsEndWithTheUninterruptedRunsFiles) {
       const bool started = fs::exists(dir / "checkpoint.json");
       const std::vector<std::string> again =
           started ? std::vector<std::string>{"synth", "--resume", "--out", dir.string(), "--threads", "2", "--quiet"}
-                  : run_args(dir.string());
+                  : force(run_args(dir.string()));
       std::optional<KillPlan> plan;
       if (kills < 2 && trial % 2 == 1) plan = KillPlan{static_cast<int>(checkpointed(dir)) + 16, delay(gen)};
       rc = finish(start(again), dir, plan);
     }
     EXPECT_GE(kills, 1) << "the run ended before the kill: the trial tested nothing";
     for (const char* f : kFiles) EXPECT_EQ(read_text_file((dir / f).string()), read_text_file((whole / f).string())) << f;
+    expect_seconds_rows(dir, kBudget);
     for (const auto& e : fs::recursive_directory_iterator(dir))
       EXPECT_FALSE(temporary_target(e.path().filename().string())) << e.path();
   }

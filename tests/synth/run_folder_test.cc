@@ -213,5 +213,83 @@ TEST(RunFolder, ResumeKeepsTheUsersFilesAndRemovesItsOwnTemporaries) {
   EXPECT_FALSE(fs::exists(out / "pop.l.d2k-tmp.Ab12Cd"));
 }
 
+// the names in a folder (and optimal/), sorted
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(RunFolder, AFolderThatHoldsFilesIsRefusedUnlessForceOrResume) {
+  const test::ScratchDir tmp("folder_used");
+  const std::string pm = write_pm(tmp.path());
+  const fs::path out = tmp / "run";
+  ASSERT_EQ(synth(pm, out, "--budget 32 --seed 5").status, 0);
+  const std::string csv = text_of(out / "evaluations.csv");
+  const test::CommandResult r = synth(pm, out, "--budget 32 --seed 9");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind(out.string() + ": expected a new or empty folder for the run's files, found an earlier run "
+                                       "(checkpoint.json, checkpoint.jsonl, designs.l, evaluation_seconds.csv and ",
+                        0),
+            0u)
+      << r.out;
+  EXPECT_NE(r.out.find(" more); continue that run with --resume, replace the files a run writes with --force (others "
+                       "stay), or choose another --out\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(text_of(out / "evaluations.csv"), csv);
+  // a folder of someone else's files
+  const fs::path theirs = tmp.folder("theirs");
+  write_text(theirs / "notes.txt", "mine\n");
+  const test::CommandResult t = synth(pm, theirs, "--budget 16");
+  EXPECT_EQ(t.status, 2) << t.out;
+  EXPECT_EQ(t.out, theirs.string() + ": expected a new or empty folder for the run's files, found files (notes.txt); "
+                                     "continue that run with --resume, replace the files a run writes with --force "
+                                     "(others stay), or choose another --out\n");
+  EXPECT_EQ(names_in(theirs), std::vector<std::string>({"d2k.lock", "notes.txt"}));
+  // both at once is a usage error
+  EXPECT_EQ(test::d2k_command("synth --resume --force --out " + out.string()).status, 2);
+}
+
+// --force removes what a run writes, nothing else, and follows no link; the optimal set is
+// the new run's alone
+TEST(RunFolder, ForceReplacesOnlyTheFilesARunWrites) {
+  const test::ScratchDir tmp("folder_force");
+  const std::string pm = write_pm(tmp.path());
+  const fs::path out = tmp / "run", fresh = tmp / "fresh";
+  ASSERT_EQ(synth(pm, out, "--budget 32 --seed 5").status, 0);
+  write_text(out / "notes.txt", "mine\n");
+  write_text(out / "optimal" / "mine.txt", "mine\n");
+  write_text(out / "optimal" / "design99999.l", "an earlier run's\n");
+  write_text(tmp / "victim.l", "keep me\n");
+  fs::create_symlink(tmp / "victim.l", out / "pop0016.l");
+  fs::create_symlink(tmp / "victim.l", out / "optimal" / "design99998.l");
+  const test::CommandResult r = synth(pm, out, "--budget 32 --seed 9 --force");
+  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(synth(pm, fresh, "--budget 32 --seed 9").status, 0);
+  for (const char* f : {"evaluations.csv", "designs.l", "pop.l", "optimal.l"}) {
+    EXPECT_EQ(text_of(out / f), text_of(fresh / f)) << f;
+  }
+  EXPECT_EQ(text_of(out / "notes.txt"), "mine\n");
+  EXPECT_EQ(text_of(tmp / "victim.l"), "keep me\n");
+  EXPECT_TRUE(fs::is_symlink(out / "pop0016.l"));
+  std::vector<std::string> optimal = names_in(fresh / "optimal");
+  optimal.push_back("design99998.l");
+  optimal.push_back("mine.txt");
+  std::sort(optimal.begin(), optimal.end());
+  EXPECT_EQ(names_in(out / "optimal"), optimal);
+}
+
+TEST(RunFolder, AResumedRunLeavesNoEarlierOptimalDesigns) {
+  const test::ScratchDir tmp("folder_resume_optimal");
+  const fs::path out = tmp / "run";
+  ASSERT_EQ(synth(write_pm(tmp.path()), out, "--budget 32 --seed 5").status, 0);
+  const std::vector<std::string> optimal = names_in(out / "optimal");
+  write_text(out / "optimal" / "design99999.xml", "an earlier session's\n");
+  EXPECT_EQ(resume(out).status, 0);
+  EXPECT_EQ(names_in(out / "optimal"), optimal);
+}
+
 }  // namespace
 }  // namespace d2k

@@ -39,12 +39,22 @@ TEST(Synthesizer, SameSeedGivesByteIdenticalFilesWithOneAndTwoThreads) {
   const SynthSummary s1 = run(7, 1, a);
   const SynthSummary s2 = run(7, 2, b);
   EXPECT_EQ(s1.evaluations, s2.evaluations);
-  for (const char* f : {"pop.l", "optimal.l", "evaluations.csv", "init.l"}) {
+  std::vector<std::string> files = {"pop.l", "optimal.l", "evaluations.csv", "init.l", "designs.l"};
+  for (const auto& d : s1.designs) files.push_back(d.file);
+  ASSERT_FALSE(s1.designs.empty());
+  for (const auto& f : files) {
     SCOPED_TRACE(f);
-    const std::string x = read_text_file(a + "/" + f), y = read_text_file(b + "/" + f);
+    const std::string x = read_text_file(a + "/" + f, 1u << 30), y = read_text_file(b + "/" + f, 1u << 30);
     EXPECT_FALSE(x.empty());
     EXPECT_EQ(x, y);
   }
+  // the wall seconds apart: a row per evaluation in both, whatever they measured
+  const auto lines = [](const std::string& file) {
+    const std::string t = read_text_file(file);
+    return std::count(t.begin(), t.end(), '\n');
+  };
+  EXPECT_EQ(lines(a + "/evaluation_seconds.csv"), s1.evaluations + 1);
+  EXPECT_EQ(lines(b + "/evaluation_seconds.csv"), s1.evaluations + 1);
   // the population file is a valid population with metric values
   const auto pop = read_population(a + "/pop.l");
   EXPECT_EQ(pop.size(), 16u);

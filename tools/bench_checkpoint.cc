@@ -85,6 +85,7 @@ std::string arm_pm(const fs::path& dir, int size) {
 // a whole run of `budget` evaluations by binary bin: wall seconds and bytes written per batch
 Cost run_binary(const std::string& bin, const std::string& pm, int budget, const fs::path& out) {
   fs::remove_all(out);
+  std::fflush(stdout);  // or the child writes our buffer again
   const auto t0 = Clock::now();
   const pid_t pid = fork();
   if (pid == 0) {

@@ -104,6 +104,27 @@ int report_interrupt(const RunInterrupted& e, const Options& o, const std::strin
   return 128 + e.signal;
 }
 
+// the end of a run: why it stopped, the verdict, the optimal designs and what to run next
+void print_result(const SynthSummary& s, const std::string& out) {
+  std::printf("stopped: %s\n", s.stop.c_str());
+  std::printf("%lld evaluations in %.1f s (%.0f/s on %d threads; evaluation %.0f%% of thread time)\n",
+              static_cast<long long>(s.evaluations), s.seconds, s.seconds > 0 ? s.evaluations / s.seconds : 0.0,
+              s.threads,
+              s.seconds > 0 ? 100.0 * s.evaluation_seconds / (s.seconds * std::max(1, s.threads)) : 0.0);
+  std::printf("requirement group %d (of 0..%d); feasibly-optimal set of %zu\n", s.group, s.last_group, s.optimal.size());
+  std::printf("%s\n", run_verdict(s).c_str());
+  std::printf("%s", optimal_table(s).c_str());
+  std::printf("wrote %s/summary.json, pop.l, optimal.l, evaluations.csv, designs.l and %zu files in %s/optimal/\n",
+              out.c_str(), s.exported.size(), out.c_str());
+  if (!s.designs.empty()) {
+    const ExportedDesign& first = s.designs.front();
+    const std::string cfg = out + "/" + first.file;
+    std::printf("next: d2k eval %s %s\n      d2k report %s\n      d2k view %s --task %s -o %s/view\n",
+                s.eval_file.c_str(), cfg.c_str(), out.c_str(), cfg.c_str(), s.eval_file.c_str(),
+                out.c_str());
+  }
+}
+
 }  // namespace
 
 int run_synth(const Args& args) {
@@ -140,23 +161,7 @@ int run_synth(const Args& args) {
     return report_interrupt(e, o, so.out_dir);
   }
   if (so.progress && isatty(2)) std::fprintf(stderr, "\n");
-  std::printf("stopped: %s\n", s.stop.c_str());
-  std::printf("%lld evaluations in %.1f s (%.0f/s on %d threads; evaluation %.0f%% of thread time)\n",
-              static_cast<long long>(s.evaluations), s.seconds, s.seconds > 0 ? s.evaluations / s.seconds : 0.0,
-              s.threads,
-              s.seconds > 0 ? 100.0 * s.evaluation_seconds / (s.seconds * std::max(1, s.threads)) : 0.0);
-  std::printf("requirement group %d (of 0..%d); feasibly-optimal set of %zu\n", s.group, s.last_group, s.optimal.size());
-  std::printf("%s\n", run_verdict(s).c_str());
-  std::printf("%s", optimal_table(s).c_str());
-  std::printf("wrote %s/summary.json, pop.l, optimal.l, evaluations.csv, designs.l and %zu files in %s/optimal/\n",
-              so.out_dir.c_str(), s.exported.size(), so.out_dir.c_str());
-  if (!s.designs.empty()) {
-    const ExportedDesign& first = s.designs.front();
-    const std::string cfg = so.out_dir + "/" + first.file;
-    std::printf("next: d2k eval %s %s\n      d2k report %s\n      d2k view %s --task %s -o %s/view\n",
-                s.eval_file.c_str(), cfg.c_str(), so.out_dir.c_str(), cfg.c_str(), s.eval_file.c_str(),
-                so.out_dir.c_str());
-  }
+  print_result(s, so.out_dir);
   return kOk;
 }
 

@@ -5,11 +5,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <regex>
 #include <vector>
-#include <algorithm>
 
 #include "d2k/io/input_error.h"
 #include "d2k/io/io_error.h"

@@ -19,22 +19,38 @@ const char* to_string(ModuleFamily f) {
   return "?";
 }
 
-const std::vector<ModuleType>& module_types() {
-  static const std::vector<ModuleType> types = [] {
-    std::vector<ModuleType> all = builtin_module_types();
-    for (size_t i = 0; i < all.size(); ++i)
-      for (size_t j = 0; j < i; ++j)
-        if (all[i].name == all[j].name) throw std::logic_error("module type registered twice: " + all[i].name);
-    return all;
-  }();
-  return types;
+TypeInfo describe(const ModuleType& t) {
+  TypeInfo info;
+  info.name = t.name;
+  info.doc = t.summary;
+  for (const ParamDecl& d : t.params) {
+    info.params.push_back(d.selection ? component_param(d.name, to_string(d.component), d.meaning)
+                                      : real_param(d.name, d.unit, d.meaning));
+    info.params.back().required = true;
+  }
+  info.facts = {{"family", to_string(t.family)},
+                {"connectors", std::to_string(t.num_connectors)},
+                {"numDOFs", std::to_string(t.num_dofs)}};
+  return info;
 }
 
-const ModuleType* find_module_type(const std::string& name) {
-  for (const auto& t : module_types())
-    if (t.name == name) return &t;
-  return nullptr;
+Registry<ModuleType>& module_registry() {
+  static Registry<ModuleType> r = [] {
+    Registry<ModuleType> r("module type");
+    for (ModuleType& t : builtin_module_types()) add_module_type(r, std::move(t));
+    return r;
+  }();
+  return r;
 }
+
+const ModuleType& add_module_type(Registry<ModuleType>& r, ModuleType t) {
+  TypeInfo info = describe(t);
+  return r.add(std::move(info), std::move(t));
+}
+
+const std::deque<ModuleType>& module_types() { return module_registry().items(); }
+
+const ModuleType* find_module_type(const std::string& name) { return module_registry().find(name); }
 
 const ModuleType& module_type_of(const Module& m) {
   const ModuleType* t = find_module_type(m.type);

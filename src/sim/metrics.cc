@@ -42,11 +42,23 @@ const std::array<MetricInfo, kNumMetrics>& metric_infos() {
   return all;
 }
 
-const MetricInfo* find_metric(const std::string& name) {
-  for (const auto& m : metric_infos())
-    if (name == m.name) return &m;
-  return nullptr;
+Registry<MetricInfo>& metric_registry() {
+  static Registry<MetricInfo> r = [] {
+    Registry<MetricInfo> r("metric");
+    for (const MetricInfo& m : metric_infos()) {
+      TypeInfo info{m.name, m.meaning, {}, {{"unit", m.unit}, {"sampled", m.per_step ? "each step" : "once"}}, {}};
+      if (m.per_step) {
+        info.facts.push_back({"default mode", to_string(m.natural)});
+        info.facts.push_back({"INTEGRAL unit", m.integral_unit});
+      }
+      r.add(std::move(info), m);
+    }
+    return r;
+  }();
+  return r;
 }
+
+const MetricInfo* find_metric(const std::string& name) { return metric_registry().find(name); }
 
 const char* unit_of(const MetricInfo& info, MetricMode mode) {
   return mode == MetricMode::Integral ? info.integral_unit : info.unit;

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "d2k/io/param_reader.h"
 #include "d2k/model/module_type.h"
 #include "settings_text.h"
 
@@ -10,10 +11,28 @@ namespace {
 
 using settings_text::bad_value;
 
+std::vector<ParamSpec> range_params(const char* what) {
+  return {int_param("min", std::string("fewest ") + what).require(), int_param("max", std::string("most ") + what).require()};
+}
+
+std::vector<ParamSpec> redundancy_params() {
+  return {
+      int_param("numIllegalPairs", "number of illegal pairs").require().within(0, ModuleRedundancyFilter::kMaxIllegalPairs),
+      text_param("moduleName1_<i>", "pair i: the parent's module type").require(),
+      text_param("moduleName2_<i>", "pair i: the child's module type").require(),
+      int_param("connectorID1_<i>", "pair i: the parent's connector; -1: any").fallback_to(-1),
+      int_param("connectorID2_<i>", "pair i: the child's connector; -1: any").fallback_to(-1),
+  };
+}
+
+// the declared parameters of the filter class `name`
+const std::vector<ParamSpec>& declared(const char* name) { return cfg_filter_registry().info(name)->params; }
+
 // required min and max with min <= max
-void read_range(const PFile& p, const std::string& ctx, int& min, int& max) {
-  min = p.get_int(ctx, "min");
-  max = p.get_int(ctx, "max");
+void read_range(const PFile& p, const std::string& ctx, const char* cls, int& min, int& max) {
+  const ParamReader r(p, ctx, declared(cls));
+  min = r.integer("min");
+  max = r.integer("max");
   if (min > max) {
     bad_value(p, ctx, "max", "expected `max` of at least " + std::to_string(min) + " (`min`), found " +
                                  std::to_string(max));
@@ -46,9 +65,8 @@ bool within(std::uint64_t n, int min, int max) {
 std::string module_type_name(const PFile& p, const std::string& ctx, const std::string& var) {
   const std::string name = p.get_string(ctx, var);
   if (!find_module_type(name)) {
-    std::string names;
-    for (const auto& t : module_types()) names += (names.empty() ? "" : ", ") + t.name;
-    bad_value(p, ctx, var, "expected " + quoted(var) + " to name a module type (" + names + "), found " + quoted(name));
+    bad_value(p, ctx, var, "expected " + quoted(var) + " to name a module type (" + module_registry().names_text() +
+                               "), found " + quoted(name));
   }
   return name;
 }
@@ -84,17 +102,18 @@ std::uint64_t count_end_points(const Configuration& c) {
   return tools;
 }
 
-void DofFilter::read(const PFile& p, const std::string& ctx) { read_range(p, ctx, min, max); }
+void DofFilter::read(const PFile& p, const std::string& ctx) { read_range(p, ctx, name(), min, max); }
 
 bool DofFilter::acceptable(const Configuration& c) const { return within(count_dofs(c), min, max); }
 
-void EndPointFilter::read(const PFile& p, const std::string& ctx) { read_range(p, ctx, min, max); }
+void EndPointFilter::read(const PFile& p, const std::string& ctx) { read_range(p, ctx, name(), min, max); }
 
 bool EndPointFilter::acceptable(const Configuration& c) const { return within(count_end_points(c), min, max); }
 
 void ModuleRedundancyFilter::read(const PFile& p, const std::string& ctx) {
-  const int n = p.get_int(ctx, "numIllegalPairs");
-  if (n < 0 || n > kMaxIllegalPairs) {
+  const ParamReader r(p, ctx, declared(name()));
+  const int n = r.integer_unchecked("numIllegalPairs");
+  if (!r.spec("numIllegalPairs").range.contains(n)) {
     bad_value(p, ctx, "numIllegalPairs", "expected `numIllegalPairs` between 0 and " +
                                              std::to_string(kMaxIllegalPairs) + ", found " + std::to_string(n));
   }
@@ -125,18 +144,28 @@ bool ModuleRedundancyFilter::acceptable(const Configuration& c) const {
   return true;
 }
 
-const std::vector<std::string>& cfg_filter_names() {
-  static const std::vector<std::string> names = {"dofFilter", "endPointFilter", "endPointFiter",
-                                                 "moduleRedundancyFilter"};
-  return names;
+Registry<CfgFilterFactory>& cfg_filter_registry() {
+  static Registry<CfgFilterFactory> r = [] {
+    Registry<CfgFilterFactory> r("cfgFilter");
+    r.add({"dofFilter", "effective DOFs within min..max", range_params("effective DOFs"), {}, {}},
+          [] { return std::unique_ptr<CfgFilter>(new DofFilter); });
+    r.add({"endPointFilter", "end effectors within min..max", range_params("end effectors"), {}, {}},
+          [] { return std::unique_ptr<CfgFilter>(new EndPointFilter); });
+    // the tutorial spells it both ways
+    r.add({"endPointFiter", "the tutorial's other spelling of endPointFilter", range_params("end effectors"), {}, {}},
+          [] { return std::unique_ptr<CfgFilter>(new EndPointFilter); });
+    r.add({"moduleRedundancyFilter", "no attachment joins an illegal pair of module types", redundancy_params(), {}, {}},
+          [] { return std::unique_ptr<CfgFilter>(new ModuleRedundancyFilter); });
+    return r;
+  }();
+  return r;
 }
 
+std::vector<std::string> cfg_filter_names() { return cfg_filter_registry().names(); }
+
 std::unique_ptr<CfgFilter> make_cfg_filter(const std::string& class_name) {
-  if (class_name == "dofFilter") return std::make_unique<DofFilter>();
-  // the tutorial spells it both ways
-  if (class_name == "endPointFilter" || class_name == "endPointFiter") return std::make_unique<EndPointFilter>();
-  if (class_name == "moduleRedundancyFilter") return std::make_unique<ModuleRedundancyFilter>();
-  return nullptr;
+  const CfgFilterFactory* f = cfg_filter_registry().find(class_name);
+  return f ? (*f)() : nullptr;
 }
 
 std::vector<std::unique_ptr<CfgFilter>> make_cfg_filters(const std::vector<FilterSpec>& specs, const PFile& p) {
@@ -145,10 +174,8 @@ std::vector<std::unique_ptr<CfgFilter>> make_cfg_filters(const std::vector<Filte
     if (!spec.enabled) continue;
     std::unique_ptr<CfgFilter> f = make_cfg_filter(spec.class_name);
     if (!f) {
-      std::string names;
-      for (const auto& k : cfg_filter_names()) names += (names.empty() ? "" : ", ") + k;
-      bad_value(p, spec.context, "class",
-                "expected a cfgFilter class (" + names + ") for `class`, found " + quoted(spec.class_name));
+      bad_value(p, spec.context, "class", "expected a cfgFilter class (" + cfg_filter_registry().names_text() +
+                                              ") for `class`, found " + quoted(spec.class_name));
     }
     f->read(p, spec.context);
     filters.push_back(std::move(f));

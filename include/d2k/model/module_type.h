@@ -2,10 +2,12 @@
 // connectors and DOFs once, and builds its geometry from parameter values and components.
 #pragma once
 
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "d2k/base/registry.h"
 #include "d2k/model/components.h"
 #include "d2k/model/configuration.h"
 #include "d2k/model/module_geometry.h"
@@ -52,8 +54,13 @@ struct ModuleType {
   ModuleGeometry (*build)(const ModuleInput& in) = nullptr;
 };
 
+// the module types, built-ins first; plugins add theirs with add_module_type
+Registry<ModuleType>& module_registry();
+// registers t with its declaration (TypeInfo) made from its parameters
+// @throws RegistryError when the name is taken
+const ModuleType& add_module_type(Registry<ModuleType>& r, ModuleType t);
 // every registered module type, in registration order
-const std::vector<ModuleType>& module_types();
+const std::deque<ModuleType>& module_types();
 // the type with this class name, or nullptr
 const ModuleType* find_module_type(const std::string& name);
 // the type of a PMCG node, checked against its declaration (parameter count, connector ids)

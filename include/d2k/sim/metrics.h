@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include "d2k/base/registry.h"
+
 namespace d2k {
 
 enum class MetricId {
@@ -45,6 +47,8 @@ const char* unit_of(const MetricInfo& info, MetricMode mode);
 
 // every metric, in MetricId order
 const std::array<MetricInfo, kNumMetrics>& metric_infos();
+// the metrics by class name, with their units and modes as facts
+Registry<MetricInfo>& metric_registry();
 // the metric with this class name, or nullptr
 const MetricInfo* find_metric(const std::string& name);
 // "MIN", ... ; parse_mode accepts those words (any case) and returns false for others

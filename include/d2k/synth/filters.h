@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "d2k/base/registry.h"
 #include "d2k/io/pfile.h"
 #include "d2k/model/configuration.h"
 #include "d2k/synth/pm_settings.h"
@@ -79,8 +80,13 @@ std::uint64_t count_dofs(const Configuration& c);
 // end effectors: tool modules, each times the number of paths from the base to it
 std::uint64_t count_end_points(const Configuration& c);
 
-// the registered class names: dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter
-const std::vector<std::string>& cfg_filter_names();
+// a new filter of one class (not yet read)
+using CfgFilterFactory = std::unique_ptr<CfgFilter> (*)();
+// the cfgFilter classes: dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter, then
+// plugins'
+Registry<CfgFilterFactory>& cfg_filter_registry();
+// the registered class names, in registration order
+std::vector<std::string> cfg_filter_names();
 // a new filter of that class (not yet read), or nullptr when no filter has that name
 std::unique_ptr<CfgFilter> make_cfg_filter(const std::string& class_name);
 

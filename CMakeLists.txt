@@ -36,28 +36,57 @@ set(D2K_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(D2K_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/d2k")
 file(RELATIVE_PATH D2K_INSTALLED_DATA_DIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/d2k")
 
+# the library, compiled once (position independent) into two: libd2k.so, which the d2k command
+# and plugins link, so that plugins register into the command's own registries; and d2k_lib, a
+# static copy for the tests and benchmarks (tests/sim/allocation_test.cc wraps malloc at link
+# time, which only sees a static library's calls)
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/d2k/version.h @ONLY)
 file(GLOB_RECURSE D2K_LIB_SOURCES CONFIGURE_DEPENDS src/*.cc)
 list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(d2k_lib STATIC ${D2K_LIB_SOURCES})
-target_include_directories(d2k_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(d2k_lib PUBLIC mujoco::mujoco Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX
-  OpenGL::EGL PNG::PNG nlohmann_json::nlohmann_json)
-target_compile_definitions(d2k_lib PUBLIC
-  D2K_VERSION="${PROJECT_VERSION}"
-  D2K_DATA_DIR="${D2K_DATA_DIR}")
-target_compile_definitions(d2k_lib PRIVATE D2K_INSTALLED_DATA_DIR="${D2K_INSTALLED_DATA_DIR}")
+set(D2K_PUBLIC_DEPS mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+set(D2K_PRIVATE_DEPS tinyxml2::tinyxml2 OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
+add_library(d2k_objects OBJECT ${D2K_LIB_SOURCES})
+set_target_properties(d2k_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # nothing reads errno after a math function: without it sqrt is one instruction, not a test
-# and a branch to the library (the same results, bit for bit)
-target_compile_options(d2k_lib PRIVATE -fno-math-errno)
+# and a branch to the library (the same results, bit for bit); no semantic interposition:
+# calls inside the library stay direct in the shared build
+target_compile_options(d2k_objects PRIVATE -fno-math-errno -fno-semantic-interposition)
+target_compile_definitions(d2k_objects PRIVATE D2K_INSTALLED_DATA_DIR="${D2K_INSTALLED_DATA_DIR}")
+function(d2k_library_usage target scope)
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} ${scope} ${D2K_PUBLIC_DEPS})
+  target_compile_definitions(${target} ${scope} $<BUILD_INTERFACE:D2K_VERSION="${PROJECT_VERSION}"
+    D2K_DATA_DIR="${D2K_DATA_DIR}">)
+endfunction()
+d2k_library_usage(d2k_objects PUBLIC)
+target_link_libraries(d2k_objects PRIVATE ${D2K_PRIVATE_DEPS})
+
+add_library(d2k_lib STATIC $<TARGET_OBJECTS:d2k_objects>)
+d2k_library_usage(d2k_lib PUBLIC)
+target_link_libraries(d2k_lib PRIVATE ${D2K_PRIVATE_DEPS})
+
+add_library(d2k_shared SHARED $<TARGET_OBJECTS:d2k_objects>)
+set_target_properties(d2k_shared PROPERTIES OUTPUT_NAME d2k EXPORT_NAME d2k
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+d2k_library_usage(d2k_shared PUBLIC)
+target_link_libraries(d2k_shared PRIVATE ${D2K_PRIVATE_DEPS})
+add_library(d2k::d2k ALIAS d2k_shared)
 
 file(GLOB_RECURSE D2K_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(d2k ${D2K_CLI_SOURCES})
-target_link_libraries(d2k PRIVATE d2k_lib)
+target_link_libraries(d2k PRIVATE d2k_shared)
+# the installed command finds libd2k.so beside it, in ../lib
+set_target_properties(d2k PROPERTIES EXPORT_NAME command INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# `cmake --install`: the command, its data, and a CMake package for projects that run d2k in
-# their tests (find_package(d2k), then d2k_add_trajectory_test from cmake/D2KTrajectoryTest.cmake)
-set(D2K_INSTALL_CMAKE_DIR lib/cmake/d2k)
-install(TARGETS d2k EXPORT d2kTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `cmake --install`: the command, libd2k.so and its public headers, the data, and a CMake
+# package: find_package(d2k) gives d2k::d2k (the library, for plugins), d2k::command (the
+# command) and d2k_add_trajectory_test from cmake/D2KTrajectoryTest.cmake
+set(D2K_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/d2k)
+install(TARGETS d2k d2k_shared EXPORT d2kTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/d2k ${CMAKE_CURRENT_BINARY_DIR}/include/d2k DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY components mjcf_templates tasks DESTINATION ${D2K_INSTALL_DATA_DIR})
 install(EXPORT d2kTargets NAMESPACE d2k:: DESTINATION ${D2K_INSTALL_CMAKE_DIR})
 configure_package_config_file(cmake/d2kConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/d2kConfig.cmake

@@ -10,12 +10,12 @@
 # tool and target positions (default 0.001 m, `d2k eval --tol-pos`); COMPONENTS replaces the
 # bundled catalog. Record a golden file with `d2k eval TASK CONFIG --record golden.csv`.
 #
-# The d2k command run: D2K_EXECUTABLE when set, else the imported target d2k::d2k (from
+# The d2k command run: D2K_EXECUTABLE when set, else the imported target d2k::command (from
 # find_package(d2k)), else the target d2k of the project being built.
 include_guard(GLOBAL)
 
 set(D2K_EXECUTABLE "" CACHE FILEPATH
-    "d2k command run by d2k_add_trajectory_test (empty: the d2k::d2k or d2k target)")
+    "d2k command run by d2k_add_trajectory_test (empty: the d2k::command or d2k target)")
 
 function(d2k_add_trajectory_test)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;TASK;CONFIG;GOLDEN;TOLERANCE_POS;COMPONENTS" "")
@@ -33,8 +33,8 @@ function(d2k_add_trajectory_test)
 
   if(D2K_EXECUTABLE)
     set(exe "${D2K_EXECUTABLE}")
-  elseif(TARGET d2k::d2k)
-    set(exe "$<TARGET_FILE:d2k::d2k>")
+  elseif(TARGET d2k::command)
+    set(exe "$<TARGET_FILE:d2k::command>")
   elseif(TARGET d2k)
     set(exe "$<TARGET_FILE:d2k>")
   else()

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # one test binary per area (tests/<area>/*_test.cc), so a failing area is easy to spot
 set(D2K_TEST_ENV "D2K_SOURCE_DIR=${PROJECT_SOURCE_DIR};D2K_BINARY=$<TARGET_FILE:d2k>")
-foreach(area io model mjcf sim synth cli report)
+foreach(area base io model mjcf sim synth cli report)
   file(GLOB D2K_${area}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cc)
   if(D2K_${area}_TESTS)
     add_executable(test_${area} ${D2K_${area}_TESTS})
@@ -21,6 +21,11 @@ foreach(area io model mjcf sim synth cli report)
     gtest_discover_tests(test_${area} PROPERTIES ENVIRONMENT "${D2K_TEST_ENV}" DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# plugins for the loader's tests: test_cli runs the d2k command with them
+add_subdirectory(plugins)
+add_dependencies(test_cli d2k_test_plugins)
+target_compile_definitions(test_cli PRIVATE D2K_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 
 # script-driven tests (tests/scripts/*.sh): each gets the d2k binary and the source tree
 file(GLOB D2K_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.sh)

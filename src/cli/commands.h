@@ -32,6 +32,7 @@ int run_show(const Args& args);
 int run_export(const Args& args);
 int run_render(const Args& args);
 int run_modules(const Args& args);
+int run_types(const Args& args);
 int run_eval(const Args& args);
 int run_synth(const Args& args);
 int run_report(const Args& args);

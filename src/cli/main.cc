@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "options.h"
+#include "d2k/base/plugin_loader.h"
 #include "d2k/io/data_dir.h"
 #include "d2k/io/input_error.h"
 #include "d2k/io/io_error.h"
@@ -90,6 +91,14 @@ const std::vector<Command>& commands() {
        "usage: d2k modules [--markdown]\n"
        "  --markdown prints the reference page docs/modules.md is made from.\n",
        run_modules},
+      {"types", "list every registered type of every kind (modules, metrics, controllers, ...)",
+       "usage: d2k types [KIND] [--json] [--markdown]\n"
+       "  Lists the registered types with their declared parameters (type, unit, default or\n"
+       "  required, range, meaning) and where each came from: built in, or which plugin.\n"
+       "  KIND: module, metric, evaluator, controller, path, payload, collisionDetector, solver or\n"
+       "  cfgFilter. --json prints one object whose keys are the kinds and whose values are lists\n"
+       "  of types; --markdown prints the reference page docs/types.md is made from.\n",
+       run_types},
   };
   return all;
 }
@@ -100,9 +109,39 @@ std::string data_dir() { return d2k::bundled_data_dir(); }
 
 namespace {
 
+// takes every `--plugin LIB.so` (or --plugin=LIB.so) out of args, wherever it is, and loads
+// the libraries in order; returns false, having said why, when one is refused
+bool load_plugin_options(d2k::cli::Args& args) {
+  d2k::cli::Args rest;
+  std::vector<std::string> libraries;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--plugin") {
+      if (i + 1 == args.size()) {
+        std::cerr << "d2k: expected a shared library after --plugin\n";
+        return false;
+      }
+      libraries.push_back(args[++i]);
+    } else if (args[i].rfind("--plugin=", 0) == 0) {
+      libraries.push_back(args[i].substr(9));
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  args = rest;
+  try {
+    for (const auto& lib : libraries) d2k::load_plugin(lib);
+  } catch (const d2k::PluginError& e) {
+    std::cerr << "d2k: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 void print_help() {
   std::cout << "d2k " D2K_VERSION " - robot configuration synthesis (a Darwin2K re-creation on MuJoCo)\n\n"
-               "usage: d2k <command> [args]\n       d2k <command> --help\n\ncommands:\n";
+               "usage: d2k <command> [args] [--plugin LIB.so]...\n       d2k <command> --help\n\n"
+               "--plugin LIB.so (any command, repeatable) loads a plugin's types (docs/plugins.md).\n\n"
+               "commands:\n";
   for (const auto& c : d2k::cli::commands()) std::printf("  %-8s %s\n", c.name, c.summary);
   std::cout << "\nexit status:\n"
                "  0  success\n"
@@ -117,6 +156,7 @@ void print_help() {
 int main(int argc, char** argv) {
   using namespace d2k::cli;
   Args args(argv + 1, argv + argc);
+  if (!load_plugin_options(args)) return kBadInput;
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_help();
     return args.empty() ? kBadInput : kOk;

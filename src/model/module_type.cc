@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "d2k/base/plugin_loader.h"
+#include "d2k/io/suggest.h"
+
 namespace d2k {
 
 // defined in src/modules/register.cc: every built-in type
@@ -55,9 +58,9 @@ const ModuleType* find_module_type(const std::string& name) { return module_regi
 const ModuleType& module_type_of(const Module& m) {
   const ModuleType* t = find_module_type(m.type);
   if (!t) {
-    std::string names;
-    for (const auto& k : module_types()) names += (names.empty() ? "" : ", ") + k.name;
-    throw InputError(m.where, "expected a module type (" + names + "), found " + quoted(m.type));
+    throw InputError(m.where, "expected a module type (" + module_registry().names_text() + "), found " +
+                                  quoted(m.type) + did_you_mean(m.type, module_registry().names()) + "; " +
+                                  plugins_note());
   }
   if (m.params.size() != t->params.size()) {
     throw InputError(m.where, "expected " + std::to_string(t->params.size()) + " parameters for " + t->name +

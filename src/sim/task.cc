@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <map>
 
+#include "d2k/base/plugin_loader.h"
 #include "d2k/io/named_file.h"
 #include "d2k/io/path_file.h"
+#include "d2k/io/pfile_plugins.h"
 #include "d2k/io/suggest.h"
 #include "d2k/sim/task_types.h"
 
@@ -31,7 +33,7 @@ void read_component(const PFile& p, int n, TaskReading& out) {
     std::string list;
     for (const auto& k : names) list += (list.empty() ? "" : ", ") + k;
     fail_at(p, ctx, "class", "expected an evComponent class (" + list + "), found " + d2k::quoted(cls) +
-                                 did_you_mean(cls, names));
+                                 did_you_mean(cls, names) + "; " + plugins_note());
   }
   found.type->read(ParamReader(p, ctx, found.info->params), out);
 }
@@ -80,13 +82,18 @@ const TaskPayload* Task::payload(const std::string& label) const {
 }
 
 Task read_task(const PFile& p) {
+  // the plugins first: the rest of the file may name their types
+  load_pfile_plugins(p);
   Task t;
   t.file = p.file();
   t.eval_type = p.get_string("", "evalType");
   const EvaluatorType* evaluator = evaluator_registry().find(t.eval_type);
   if (!evaluator) {
-    fail_at(p, "", "evalType", "expected evalType \"pathEvaluator\" (the evaluator d2k provides), found " +
-                                   d2k::quoted(t.eval_type));
+    const Registry<EvaluatorType>& r = evaluator_registry();
+    fail_at(p, "", "evalType",
+            (r.size() == 1 ? "expected evalType \"pathEvaluator\" (the evaluator d2k provides), found "
+                           : "expected an evalType (" + r.names_text() + "), found ") +
+                d2k::quoted(t.eval_type) + did_you_mean(t.eval_type, r.names()) + "; " + plugins_note());
   }
   const std::string ev = "evaluator";
   TaskReading reading{t};

@@ -449,17 +449,17 @@ Registry<EvComponentType>& controller_registry() {
 Registry<EvComponentType>& solver_registry() {
   static Registry<EvComponentType> r = [] {
     Registry<EvComponentType> r("solver");
-    r.add({"DEsolver", "Euler integration (kinematicSolver or dynamicSolver)", solver_params(), {}, {}},
-          {[](const ParamReader& s, TaskReading& o) { read_solver(s, o, false); }});
     r.add({"rungeKutta4", "fourth-order Runge-Kutta integration as the dynamicSolver", solver_params(), {}, {}},
           {[](const ParamReader& s, TaskReading& o) { read_solver(s, o, true); }});
+    r.add({"DEsolver", "Euler integration (kinematicSolver or dynamicSolver)", solver_params(), {}, {}},
+          {[](const ParamReader& s, TaskReading& o) { read_solver(s, o, false); }});
     return r;
   }();
   return r;
 }
 
 std::vector<Registry<EvComponentType>*> ev_component_registries() {
-  return {&controller_registry(), &path_registry(), &payload_registry(), &collision_detector_registry(),
+  return {&path_registry(), &payload_registry(), &collision_detector_registry(), &controller_registry(),
           &solver_registry()};
 }
 

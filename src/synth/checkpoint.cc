@@ -209,6 +209,8 @@ std::string checkpoint_text(const Checkpoint& c) {
             {"firstFeasibleAll", c.first_feasible_all ? json(*c.first_feasible_all) : json(nullptr)},
             {"population", individuals_json(c.population)},
             {"pending", individuals_json(c.pending)}};
+  // only a run with plugins records them (the files of runs without stay as they were)
+  if (!c.plugins.empty()) j["plugins"] = c.plugins;
   return j.dump(1) + "\n";
 }
 
@@ -221,6 +223,14 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& file) {
   Checkpoint c;
   c.pm_file = r.text(j, "", "pmFile");
   c.pm_hash = r.unsigned64(j, "", "pmHash");
+  if (j.contains("plugins")) {
+    const json& plugins = j["plugins"];
+    if (!plugins.is_array()) r.fail_value("/plugins", "a list of plugin files", plugins);
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      if (!plugins[i].is_string()) r.fail_value("/plugins/" + std::to_string(i), "a plugin file", plugins[i]);
+      c.plugins.push_back(plugins[i].get<std::string>());
+    }
+  }
   c.seed = r.unsigned64(j, "", "seed");
   if (!r.at(j, "", "budget").is_null()) c.budget = static_cast<int>(r.integer(j, "", "budget", 1, INT_MAX));
   c.random_search = r.flag(j, "", "randomSearch");

@@ -2,7 +2,9 @@
 
 #include <limits>
 
+#include "d2k/base/plugin_loader.h"
 #include "d2k/io/param_reader.h"
+#include "d2k/io/suggest.h"
 #include "d2k/model/module_type.h"
 #include "settings_text.h"
 
@@ -66,7 +68,8 @@ std::string module_type_name(const PFile& p, const std::string& ctx, const std::
   const std::string name = p.get_string(ctx, var);
   if (!find_module_type(name)) {
     bad_value(p, ctx, var, "expected " + quoted(var) + " to name a module type (" + module_registry().names_text() +
-                               "), found " + quoted(name));
+                               "), found " + quoted(name) + did_you_mean(name, module_registry().names()) + "; " +
+                               plugins_note());
   }
   return name;
 }
@@ -174,8 +177,10 @@ std::vector<std::unique_ptr<CfgFilter>> make_cfg_filters(const std::vector<Filte
     if (!spec.enabled) continue;
     std::unique_ptr<CfgFilter> f = make_cfg_filter(spec.class_name);
     if (!f) {
-      bad_value(p, spec.context, "class", "expected a cfgFilter class (" + cfg_filter_registry().names_text() +
-                                              ") for `class`, found " + quoted(spec.class_name));
+      bad_value(p, spec.context, "class",
+                "expected a cfgFilter class (" + cfg_filter_registry().names_text() + ") for `class`, found " +
+                    quoted(spec.class_name) + did_you_mean(spec.class_name, cfg_filter_registry().names()) + "; " +
+                    plugins_note());
     }
     f->read(p, spec.context);
     filters.push_back(std::move(f));

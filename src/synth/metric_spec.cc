@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "d2k/base/plugin_loader.h"
+#include "d2k/io/suggest.h"
 #include "settings_text.h"
 
 namespace d2k {
@@ -146,11 +148,10 @@ MetricSpec read_metric_spec(const PFile& p, const std::string& ctx, SelectionMod
   m.name = p.get_string(ctx, "name");
   const MetricInfo* info = find_metric(m.name);
   if (!info) {
-    std::string names;
-    for (const auto& k : metric_infos()) names += (names.empty() ? "" : ", ") + std::string(k.name);
     bad_value(p, ctx, "name",
-              "expected a metric class name (" + names + ") for `name`, found " +
-                  (m.name.empty() ? "an empty string" : quoted(m.name)));
+              "expected a metric class name (" + metric_registry().names_text() + ") for `name`, found " +
+                  (m.name.empty() ? "an empty string" : quoted(m.name)) +
+                  did_you_mean(m.name, metric_registry().names()) + "; " + plugins_note());
   }
   m.mode = read_mode(p, ctx);
   // a metric measured once has no time series: its mode is ignored; a sampled one without a

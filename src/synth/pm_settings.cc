@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "d2k/io/pfile_plugins.h"
 #include "settings_text.h"
 
 namespace d2k {
@@ -237,6 +238,8 @@ void read_filters(const PFile& p, PmSettings& s) {
 }  // namespace
 
 PmSettings read_pm_settings(const PFile& p) {
+  // the plugins first: the rest of the file may name their types
+  load_pfile_plugins(p);
   PmSettings s;
   read_general(p, s);
   // tutorial: "used as the argument to srand48()"; here the run seed, as --seed is

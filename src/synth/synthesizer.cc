@@ -14,6 +14,7 @@
 #include <memory>
 #include <unordered_set>
 
+#include "d2k/base/plugin_loader.h"
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/named_file.h"
@@ -418,6 +419,7 @@ class Synthesizer {
     Checkpoint c;
     c.pm_file = pm_file_;
     c.pm_hash = text_hash(pm_text_);
+    c.plugins = loaded_plugins();
     c.seed = seed_;
     c.budget = opt_.budget;
     c.random_search = opt_.random_search;
@@ -788,6 +790,14 @@ SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& op
   // locked before the checkpoint is read and anything in the folder changes
   auto folder = std::make_unique<RunFolder>(out_dir);
   Checkpoint c = read_checkpoint(path);
+  // the run's plugins before its p-files are read again: they name the plugins' types
+  for (const std::string& plugin : c.plugins) {
+    try {
+      load_plugin(plugin);
+    } catch (const PluginError& e) {
+      throw InputError({path, 0, 0}, std::string("expected the run's plugins to load: ") + e.what());
+    }
+  }
   if (c.pm_hash != text_hash(read_text_file(c.pm_file))) {
     throw InputError({path, 0, 0}, "expected the pm p-file " + c.pm_file + " unchanged since the run began");
   }

@@ -3,6 +3,8 @@
 #include "d2k/io/input_error.h"
 #include "d2k/sim/metrics.h"
 
+#include <map>
+
 // docs/metrics.md lists every registered metric by class name, with the unit of its value
 // (and of MIN, MAX, AVG, RMS) and, for a sampled one, the unit of its INTEGRAL
 TEST(MetricsDoc, ListsEveryMetric) {
@@ -11,6 +13,22 @@ TEST(MetricsDoc, ListsEveryMetric) {
     const std::string integral = m.per_step ? m.integral_unit : "-";
     EXPECT_NE(doc.find(std::string("| `") + m.name + "` | " + m.unit + " | " + integral + " |"), std::string::npos)
         << m.name;
+  }
+}
+
+// ... and its table row holds what the metric registry declares: unit, INTEGRAL unit, sampled
+// (each step or once) and the default mode
+TEST(MetricsDoc, TableRowsMatchTheDeclarations) {
+  const std::string doc = d2k::read_text_file(D2K_SOURCE_DIR "/docs/metrics.md");
+  const auto& registry = d2k::metric_registry();
+  ASSERT_EQ(registry.size(), static_cast<size_t>(d2k::kNumMetrics));
+  for (const d2k::TypeInfo& info : registry.infos()) {
+    std::map<std::string, std::string> fact(info.facts.begin(), info.facts.end());
+    const bool sampled = fact["sampled"] == "each step";
+    const std::string row = "| `" + info.name + "` | " + fact["unit"] + " | " +
+                            (sampled ? fact["INTEGRAL unit"] : "-") + " | " + fact["sampled"] + " | " +
+                            (sampled ? fact["default mode"] : "-") + " | ";
+    EXPECT_NE(doc.find(row), std::string::npos) << "docs/metrics.md lacks the row " << row;
   }
 }
 

@@ -1,6 +1,6 @@
 // The registered types an evaluator p-file names: evaluators (evalType) and the evComponent
-// classes of its #evComponent<N> sections, one registry per kind (controller, path, payload,
-// collisionDetector, solver). Each declares its variables once; read_task reads through them.
+// classes of its #evComponent<N> sections, one registry per kind (path, payload,
+// collisionDetector, controller, solver). Each declares its variables once; read_task reads through them.
 #pragma once
 
 #include <string>
@@ -29,10 +29,10 @@ struct EvaluatorType {
   void (*read)(const ParamReader& settings, TaskReading& out) = nullptr;
 };
 
-Registry<EvComponentType>& controller_registry();
 Registry<EvComponentType>& path_registry();
 Registry<EvComponentType>& payload_registry();
 Registry<EvComponentType>& collision_detector_registry();
+Registry<EvComponentType>& controller_registry();
 Registry<EvComponentType>& solver_registry();
 Registry<EvaluatorType>& evaluator_registry();
 

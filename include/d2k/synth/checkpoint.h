@@ -23,6 +23,7 @@ enum class RunPhase {
 struct Checkpoint {
   std::string pm_file;             // the pm p-file, absolute
   std::uint64_t pm_hash = 0;       // of its text: a resume refuses a changed file
+  std::vector<std::string> plugins;  // absolute paths of the plugins loaded (--plugin, p-files'), in order
   std::uint64_t seed = 0;
   std::optional<int> budget;       // --budget of the run
   bool random_search = false;

@@ -22,6 +22,13 @@ foreach(area base io model mjcf sim synth cli report)
   endif()
 endforeach()
 
+# the conformance test over every registered type (tests/conformance): linked against
+# libd2k.so, as the command is, so that it can load plugins into the same registries
+add_executable(test_conformance conformance/conformance_test.cc)
+target_link_libraries(test_conformance PRIVATE d2k_shared GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_conformance PRIVATE D2K_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_conformance PROPERTIES ENVIRONMENT "${D2K_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
 # plugins for the loader's tests: test_cli runs the d2k command with them
 add_subdirectory(plugins)
 add_dependencies(test_cli d2k_test_plugins)
@@ -49,3 +56,8 @@ endforeach()
 add_test(NAME cmake.user_project
   COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/cmake_user -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_user/check_install.cmake)
+
+# the example plugin (tasks/plugin_example) built against an installed d2k and run with it
+add_test(NAME plugin.example
+  COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plugin_example -DCONFORMANCE=$<TARGET_FILE:test_conformance> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example/check_plugin_example.cmake)

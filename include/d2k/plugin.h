@@ -16,6 +16,8 @@
 #include "d2k/base/plugin_loader.h"
 #include "d2k/base/registry.h"
 #include "d2k/model/module_type.h"
+#include "d2k/sim/design.h"
+#include "d2k/sim/evaluation.h"
 #include "d2k/sim/metrics.h"
 #include "d2k/sim/task_types.h"
 #include "d2k/synth/filters.h"

@@ -36,16 +36,16 @@ void print_text(const Evaluation& e) {
   std::printf("completed: %s   simulated: %.4g s in %ld steps\n", e.completed ? "yes" : "no", e.sim_time, e.steps);
   // the unit column is that of the value and of MIN..RMS; INTEGRAL's own unit follows it
   std::printf("%-28s %-4s %12s %12s %12s %12s %12s\n", "metric", "unit", "value/MIN", "MAX", "AVG", "RMS", "INTEGRAL");
-  for (const auto& info : metric_infos()) {
-    const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
+  for (const MetricInfo& info : metric_registry().items()) {
+    const MetricSamples* samples = e.samples(info.id);
     std::printf("%-28s %-4s", info.name, info.unit);
-    if (!e.ok()) {
+    if (!e.ok() || !samples) {
       std::printf(" %12s\n", "nan");
     } else if (info.per_step) {
-      for (MetricMode mode : kModes) std::printf(" %12.6g", s.collapse(mode));
+      for (MetricMode mode : kModes) std::printf(" %12.6g", samples->collapse(mode));
       std::printf(" %s\n", info.integral_unit);
     } else {
-      std::printf(" %12.6g\n", s.collapse(MetricMode::None));
+      std::printf(" %12.6g\n", samples->collapse(MetricMode::None));
     }
   }
 }

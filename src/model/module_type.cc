@@ -39,6 +39,8 @@ TypeInfo describe(const ModuleType& t) {
 
 Registry<ModuleType>& module_registry() {
   static Registry<ModuleType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<ModuleType> r("module type");
     for (ModuleType& t : builtin_module_types()) add_module_type(r, std::move(t));
     return r;

@@ -519,6 +519,11 @@ class Simulation {
     // a run without a single following step still reports its per-step metrics
     for (auto& s : mt)
       if (s.count == 0) s.add(0, 0);
+    // the plugins' metrics, from the design and the values above (none: no allocation)
+    for (const MetricInfo* m : plugin_metrics()) {
+      ev_.plugin_metrics.emplace_back();
+      ev_.plugin_metrics.back().add(m->measure(d_, ev_), 0);
+    }
     ev_.sim_time = time_;
     ev_.reason = ev_.completed ? "" : stop_reason_;
   }
@@ -622,9 +627,16 @@ double steady_seconds() {
 
 const char* to_string(Evaluation::Status s) { return s == Evaluation::Status::Ok ? "ok" : "failed"; }
 
+const MetricSamples* Evaluation::samples(MetricId id) const {
+  const std::size_t k = static_cast<std::size_t>(id);
+  if (k < metrics.size()) return &metrics[k];
+  return k - metrics.size() < plugin_metrics.size() ? &plugin_metrics[k - metrics.size()] : nullptr;
+}
+
 double Evaluation::value(MetricId id, MetricMode mode) const {
-  if (!ok()) return kNaN;
-  return metrics[static_cast<int>(id)].collapse(mode);
+  const MetricSamples* s = samples(id);
+  if (!ok() || !s) return kNaN;
+  return s->collapse(mode);
 }
 
 Evaluation evaluate(const Design& design, Workspace& ws, Trace* trace) {

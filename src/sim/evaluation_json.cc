@@ -8,8 +8,9 @@ constexpr MetricMode kModes[] = {MetricMode::Min, MetricMode::Max, MetricMode::A
 
 nlohmann::json metrics_json(const Evaluation& e) {
   nlohmann::json out = nlohmann::json::object();
-  for (const auto& info : metric_infos()) {
-    const MetricSamples& s = e.metrics[static_cast<int>(info.id)];
+  for (const MetricInfo& info : metric_registry().items()) {
+    static const MetricSamples none;
+    const MetricSamples& s = e.samples(info.id) ? *e.samples(info.id) : none;
     nlohmann::json m = {{"unit", info.unit}};
     if (info.per_step) {
       // each mode its own unit: MIN..RMS are in the samples' unit, INTEGRAL in unit x s

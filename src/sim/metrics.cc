@@ -44,6 +44,8 @@ const std::array<MetricInfo, kNumMetrics>& metric_infos() {
 
 Registry<MetricInfo>& metric_registry() {
   static Registry<MetricInfo> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<MetricInfo> r("metric");
     for (const MetricInfo& m : metric_infos()) {
       TypeInfo info{m.name, m.meaning, {}, {{"unit", m.unit}, {"sampled", m.per_step ? "each step" : "once"}}, {}};
@@ -57,6 +59,26 @@ Registry<MetricInfo>& metric_registry() {
   }();
   return r;
 }
+
+namespace {
+
+std::vector<const MetricInfo*>& plugin_metric_list() {
+  static std::vector<const MetricInfo*> list;
+  return list;
+}
+
+}  // namespace
+
+const MetricInfo& add_metric(const char* name, const char* unit, const char* meaning, MetricMeasure measure) {
+  MetricInfo m{static_cast<MetricId>(kNumMetrics + plugin_metric_list().size()), name, unit, meaning, false,
+               MetricMode::None, "", measure};
+  const MetricInfo& added =
+      metric_registry().add({name, meaning, {}, {{"unit", unit}, {"sampled", "once"}}, {}}, m);
+  plugin_metric_list().push_back(&added);
+  return added;
+}
+
+const std::vector<const MetricInfo*>& plugin_metrics() { return plugin_metric_list(); }
 
 const MetricInfo* find_metric(const std::string& name) { return metric_registry().find(name); }
 

@@ -296,6 +296,30 @@ std::vector<ParamSpec> evaluator_params() {
   };
 }
 
+void read_evaluator_settings(const ParamReader& r, Task& t) {
+  const PFile& p = r.pfile();
+  const std::string ev = "evaluator";
+  const int n = r.integer_unchecked("numComponents");
+  if (!r.spec("numComponents").range.contains(n)) {
+    throw InputError(p.value_location(ev, "numComponents"), "expected numComponents in 1..1000");
+  }
+  t.dt = r.real("dt");
+  t.sim_timeout = r.real("simTimeout");
+  check_steps(p, ev, "simTimeout", t.sim_timeout, t.dt);
+  t.max_realtime = r.real("maxRealtime");
+  t.random_seed = r.integer("randomSeed");
+  const int ntp = r.integer_unchecked("numTaskParams");
+  if (!r.spec("numTaskParams").range.contains(ntp)) {
+    throw InputError(p.value_location(ev, "numTaskParams"), "expected numTaskParams in 0..1000");
+  }
+  for (int i = 0; i < ntp; ++i) {
+    t.task_params.push_back({p.get_string(ev, "taskParamVariableName" + std::to_string(i)),
+                             p.get_string(ev, "taskParamComponentLabel" + std::to_string(i), "")});
+  }
+}
+
+}  // namespace
+
 std::vector<ParamSpec> path_evaluator_params() {
   const Task d;
   std::vector<ParamSpec> s = evaluator_params();
@@ -332,28 +356,6 @@ std::vector<ParamSpec> path_evaluator_params() {
   return s;
 }
 
-void read_evaluator_settings(const ParamReader& r, Task& t) {
-  const PFile& p = r.pfile();
-  const std::string ev = "evaluator";
-  const int n = r.integer_unchecked("numComponents");
-  if (!r.spec("numComponents").range.contains(n)) {
-    throw InputError(p.value_location(ev, "numComponents"), "expected numComponents in 1..1000");
-  }
-  t.dt = r.real("dt");
-  t.sim_timeout = r.real("simTimeout");
-  check_steps(p, ev, "simTimeout", t.sim_timeout, t.dt);
-  t.max_realtime = r.real("maxRealtime");
-  t.random_seed = r.integer("randomSeed");
-  const int ntp = r.integer_unchecked("numTaskParams");
-  if (!r.spec("numTaskParams").range.contains(ntp)) {
-    throw InputError(p.value_location(ev, "numTaskParams"), "expected numTaskParams in 0..1000");
-  }
-  for (int i = 0; i < ntp; ++i) {
-    t.task_params.push_back({p.get_string(ev, "taskParamVariableName" + std::to_string(i)),
-                             p.get_string(ev, "taskParamComponentLabel" + std::to_string(i), "")});
-  }
-}
-
 void read_path_evaluator(const ParamReader& r, TaskReading& out) {
   Task& t = out.task;
   read_evaluator_settings(r, t);
@@ -377,10 +379,10 @@ void read_path_evaluator(const ParamReader& r, TaskReading& out) {
   }
 }
 
-}  // namespace
-
 Registry<EvaluatorType>& evaluator_registry() {
   static Registry<EvaluatorType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvaluatorType> r("evaluator");
     r.add({"pathEvaluator", "the robot's end effectors follow the task's paths, group by group from base poses",
            path_evaluator_params(), {}, {}},
@@ -402,6 +404,8 @@ std::vector<std::string> settable_variables(const std::string& cls) {
 
 Registry<EvComponentType>& path_registry() {
   static Registry<EvComponentType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvComponentType> r("path");
     r.add({"path", "a path of via points in the world frame", path_params(false), {}, {}},
           {[](const ParamReader& s, TaskReading& o) { read_path(s, o, false); }});
@@ -414,6 +418,8 @@ Registry<EvComponentType>& path_registry() {
 
 Registry<EvComponentType>& payload_registry() {
   static Registry<EvComponentType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvComponentType> r("payload");
     r.add({"payload", "a rigid payload of polyhedra, grasped at its frames", payload_params(), {}, {}}, {read_payload});
     return r;
@@ -423,6 +429,8 @@ Registry<EvComponentType>& payload_registry() {
 
 Registry<EvComponentType>& collision_detector_registry() {
   static Registry<EvComponentType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvComponentType> r("collisionDetector");
     r.add({"collisionDetector", "counts steps with collisions (robot, obstacles, floor, payloads)",
            collision_params(), {}, {}},
@@ -434,6 +442,8 @@ Registry<EvComponentType>& collision_detector_registry() {
 
 Registry<EvComponentType>& controller_registry() {
   static Registry<EvComponentType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvComponentType> r("controller");
     r.add({"sriController", "end-effector velocities to joint velocities by the singularity-robust inverse",
            sri_params(), {}, {}},
@@ -448,6 +458,8 @@ Registry<EvComponentType>& controller_registry() {
 
 Registry<EvComponentType>& solver_registry() {
   static Registry<EvComponentType> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<EvComponentType> r("solver");
     r.add({"rungeKutta4", "fourth-order Runge-Kutta integration as the dynamicSolver", solver_params(), {}, {}},
           {[](const ParamReader& s, TaskReading& o) { read_solver(s, o, true); }});

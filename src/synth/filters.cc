@@ -149,6 +149,8 @@ bool ModuleRedundancyFilter::acceptable(const Configuration& c) const {
 
 Registry<CfgFilterFactory>& cfg_filter_registry() {
   static Registry<CfgFilterFactory> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
     Registry<CfgFilterFactory> r("cfgFilter");
     r.add({"dofFilter", "effective DOFs within min..max", range_params("effective DOFs"), {}, {}},
           [] { return std::unique_ptr<CfgFilter>(new DofFilter); });

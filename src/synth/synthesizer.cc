@@ -23,6 +23,7 @@
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
+#include "d2k/sim/task_types.h"
 #include "d2k/synth/checkpoint.h"
 #include "d2k/synth/checkpoint_check.h"
 #include "d2k/synth/design_rules.h"
@@ -64,15 +65,16 @@ class Synthesizer {
         resume_(std::move(resume)) {
     s_ = read_pm_settings(pfile_);
     seed_ = opt_.seed ? *opt_.seed : s_.random_seed >= 0 ? static_cast<std::uint64_t>(s_.random_seed) : 1;
-    if (s_.eval_type != "pathEvaluator") {
-      throw InputError(pfile_.value_location("", "evalType"),
-                       "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
-    }
     filters_ = make_cfg_filters(s_.filters, pfile_);
     const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
     all_groups_.emplace(s_.metrics, s_.selection_mode, *std::max_element(groups.begin(), groups.end()));
     PFile task_file = named(s_.eval_param_file, "evalParamFile", [&] { return PFile::read(s_.eval_param_file); });
     task_ = read_task(task_file);
+    // the evaluator the pm names: one registered (the evaluator p-file's plugins are loaded now)
+    if (!evaluator_registry().find(s_.eval_type)) {
+      throw InputError(pfile_.value_location("", "evalType"),
+                       "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type) + "; " + plugins_note());
+    }
     for (const auto& w : task_file.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
     for (const auto& w : pfile_.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
     if (static_cast<int>(task_.task_params.size()) != s_.num_task_params) {

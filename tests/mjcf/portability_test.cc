@@ -26,7 +26,9 @@ std::vector<std::string> exported_configurations() {
                                     D2K_SOURCE_DIR "/tests/data/config/squarePrism.l",
                                     D2K_SOURCE_DIR "/tests/data/config/hollowTube.l"};
   for (const auto& task : fs::directory_iterator(D2K_SOURCE_DIR "/tasks")) {
-    if (!task.is_directory()) continue;  // tasks/README.md
+    if (!task.is_directory()) continue;
+    // a plugin's task (tasks/plugin_example) needs its plugin: the plugin_example test runs it
+    if (fs::exists(task.path() / "CMakeLists.txt")) continue;  // tasks/README.md
     for (const auto& f : fs::directory_iterator(task.path())) {
       if (f.path().extension() == ".l" && f.path().filename().string().rfind("moduleDB", 0) != 0) {
         files.push_back(f.path().string());

@@ -17,7 +17,7 @@ class MaxModulesFilter : public d2k::CfgFilter {
   int max = 0;
 };
 
-void register_types() {
+[[maybe_unused]] void register_types() {
 #ifdef D2K_TEST_PLUGIN_NAME
   const char* name = D2K_TEST_PLUGIN_NAME;  // the duplicate: a built-in's name
 #else

@@ -29,6 +29,8 @@ TEST(BundledTasks, EveryPmFileRequiresNoCollisionAndNoJointLimitInGroupZero) {
   int files = 0;
   for (const auto& task : fs::directory_iterator(kSource + "/tasks")) {
     if (!task.is_directory()) continue;
+    // a plugin's task (tasks/plugin_example) needs its plugin: the plugin_example test runs it
+    if (fs::exists(task.path() / "CMakeLists.txt")) continue;
     for (const auto& f : fs::directory_iterator(task.path())) {
       const std::string name = f.path().filename().string();
       if (name.rfind("pm", 0) != 0 || f.path().extension() != ".p") continue;

@@ -10,6 +10,9 @@
 namespace d2k {
 namespace {
 
+// what a message about an unknown type name ends with while no plugin is loaded
+const std::string kNote = "; plugins loaded: none; a type from a plugin needs --plugin LIB.so or the p-file's `plugins`";
+
 using testing::kernel;
 
 Configuration parse(const std::string& text) { return parse_configuration(text, "c.l"); }
@@ -129,7 +132,7 @@ TEST(ModuleRedundancyFilter, ReadErrors) {
   std::string names;
   for (const auto& t : module_types()) names += (names.empty() ? "" : ", ") + t.name;
   EXPECT_EQ(error("int numIllegalPairs = 1; char moduleName1_0[] = \"inlineRevolut\"; char moduleName2_0[] = \"x\";"),
-            "pm.p:1:49: expected `moduleName1_0` to name a module type (" + names + "), found `inlineRevolut`");
+            "pm.p:1:49: expected `moduleName1_0` to name a module type (" + names + "), found `inlineRevolut` (did you mean `inlineRevolute`?)" + kNote);
   EXPECT_EQ(error("int numIllegalPairs = 1; char moduleName1_0[] = \"fixedBase\"; char moduleName2_0[] = \"palletFork\";"
                   " int connectorID1_0 = 1;"),
             "pm.p:1:120: expected `connectorID1_0` of -1 (any) or a connector id of fixedBase in 0..0, found 1");
@@ -166,7 +169,7 @@ TEST(CfgFilterRegistry, MakesTheEnabledFiltersOfThePmSettings) {
   const PFile bad = PFile::parse("#filter0\nchar class[] = \"dof\";", "pm.p");
   EXPECT_EQ(error_of([&] { make_cfg_filters({{"filter0", "dof", true, 1}}, bad); }),
             "pm.p:2:16: expected a cfgFilter class (dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter) "
-            "for `class`, found `dof`");
+            "for `class`, found `dof`" + kNote);
 }
 
 }  // namespace

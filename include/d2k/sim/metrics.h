@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "d2k/base/registry.h"
 
@@ -32,14 +33,21 @@ constexpr int kNumMetrics = static_cast<int>(MetricId::Count);
 // MIN, MAX, AVG, RMS and INTEGRAL of the tutorial; None for metrics measured once
 enum class MetricMode { None, Min, Max, Avg, Rms, Integral };
 
+struct Design;
+struct Evaluation;
+// a plugin's metric: measured once, after the simulation, from the design and the built-in
+// metrics' values (evaluation); finite for a design that was simulated
+using MetricMeasure = double (*)(const Design& design, const Evaluation& evaluation);
+
 struct MetricInfo {
-  MetricId id;
+  MetricId id;          // a built-in's; plugins' metrics come after MetricId::Count
   const char* name;     // class name written in pm p-files (#metric<N> name)
   const char* unit;     // of one sample, so of the value and of MIN, MAX, AVG and RMS
   const char* meaning;  // one sentence for docs and `d2k eval`
   bool per_step;        // state-dependent: sampled every step, collapsed by a mode
   MetricMode natural;   // the mode `d2k eval` reports first
   const char* integral_unit;  // of INTEGRAL, the unit x s (energyMetric: W -> J); "" when measured once
+  MetricMeasure measure = nullptr;  // plugins' metrics only: how it is measured
 };
 
 // the unit of the metric collapsed by mode: integral_unit for INTEGRAL, unit otherwise
@@ -49,6 +57,12 @@ const char* unit_of(const MetricInfo& info, MetricMode mode);
 const std::array<MetricInfo, kNumMetrics>& metric_infos();
 // the metrics by class name, with their units and modes as facts
 Registry<MetricInfo>& metric_registry();
+// registers a plugin's metric measured once (name, unit, meaning, measure; id, per_step,
+// natural and integral_unit are set here); its values follow the built-ins' in an Evaluation
+// @throws RegistryError when the name is taken
+const MetricInfo& add_metric(const char* name, const char* unit, const char* meaning, MetricMeasure measure);
+// the plugins' metrics, in registration order (Evaluation::plugin_metrics' order)
+const std::vector<const MetricInfo*>& plugin_metrics();
 // the metric with this class name, or nullptr
 const MetricInfo* find_metric(const std::string& name);
 // "MIN", ... ; parse_mode accepts those words (any case) and returns false for others

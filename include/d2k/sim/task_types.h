@@ -29,6 +29,11 @@ struct EvaluatorType {
   void (*read)(const ParamReader& settings, TaskReading& out) = nullptr;
 };
 
+// pathEvaluator's declarations (#evaluator's and its own section's) and reader: an evaluator
+// that follows paths it makes itself (a plugin's) declares these and more, and reads them first
+std::vector<ParamSpec> path_evaluator_params();
+void read_path_evaluator(const ParamReader& settings, TaskReading& out);
+
 Registry<EvComponentType>& path_registry();
 Registry<EvComponentType>& payload_registry();
 Registry<EvComponentType>& collision_detector_registry();

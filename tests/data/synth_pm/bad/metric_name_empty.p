@@ -1,4 +1,4 @@
-// expect: <file>:12:15: expected a metric class name (pathCompletionMetric, pathErrorMetric, orientationErrorMetric, actuatorSaturationMetric, continuousSaturationMetric, massMetric, energyMetric, powerMetric, timeMetric, collisionMetric, jointLimitMetric, linkDeflectionMetric, dofMetric) for `name`, found an empty string
+// expect: <file>:12:15: expected a metric class name (pathCompletionMetric, pathErrorMetric, orientationErrorMetric, actuatorSaturationMetric, continuousSaturationMetric, massMetric, energyMetric, powerMetric, timeMetric, collisionMetric, jointLimitMetric, linkDeflectionMetric, dofMetric) for `name`, found an empty string; plugins loaded: none; a type from a plugin needs --plugin LIB.so or the p-file's `plugins`
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -46,6 +46,11 @@ list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 set(D2K_PUBLIC_DEPS mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(D2K_PRIVATE_DEPS tinyxml2::tinyxml2 OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
 add_library(d2k_objects OBJECT ${D2K_LIB_SOURCES})
+# the areas' layering (base <- io <- model <- mjcf <- sim <- synth <- report <- cli): an include
+# that runs upward fails the build before anything compiles (cmake/check_layers.cmake)
+add_custom_target(d2k_layers ALL COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake COMMENT "checking the areas' includes")
+add_dependencies(d2k_objects d2k_layers)
 set_target_properties(d2k_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # nothing reads errno after a math function: without it sqrt is one instruction, not a test
 # and a branch to the library (the same results, bit for bit); no semantic interposition:

@@ -61,3 +61,8 @@ add_test(NAME cmake.user_project
 add_test(NAME plugin.example
   COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plugin_example -DCONFORMANCE=$<TARGET_FILE:test_conformance> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example/check_plugin_example.cmake)
+
+# the layering check refuses an include that runs upward (a copy of the tree with one added)
+add_test(NAME layers.upward_include_fails
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/layers
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)

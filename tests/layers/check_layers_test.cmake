@@ -1,0 +1,15 @@
+# cmake -DSOURCE_DIR=... -DSCRATCH=... -P check_layers_test.cmake: the tree passes the layering
+# check; a copy with src/sim including a synth header fails it, naming the file and the include.
+set(check ${SOURCE_DIR}/cmake/check_layers.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SOURCE_DIR} -P ${check} RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "the tree fails its own layering check:\n${err}")
+endif()
+file(REMOVE_RECURSE ${SCRATCH})
+file(COPY ${SOURCE_DIR}/include ${SOURCE_DIR}/src DESTINATION ${SCRATCH})
+file(APPEND ${SCRATCH}/src/sim/metrics.cc "#include \"d2k/synth/rng.h\"\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SCRATCH} -P ${check} RESULT_VARIABLE status ERROR_VARIABLE err)
+file(REMOVE_RECURSE ${SCRATCH})
+if(status EQUAL 0 OR NOT err MATCHES "src/sim/metrics.cc \\(sim\\) includes d2k/synth/rng.h")
+  message(FATAL_ERROR "an upward include passed the layering check (status ${status}):\n${err}")
+endif()

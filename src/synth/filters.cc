@@ -5,6 +5,7 @@
 #include "d2k/base/plugin_loader.h"
 #include "d2k/io/param_reader.h"
 #include "d2k/io/suggest.h"
+#include "d2k/model/mobility.h"
 #include "d2k/model/module_type.h"
 #include "settings_text.h"
 
@@ -25,6 +26,11 @@ std::vector<ParamSpec> redundancy_params() {
       int_param("connectorID1_<i>", "pair i: the parent's connector; -1: any").fallback_to(-1),
       int_param("connectorID2_<i>", "pair i: the child's connector; -1: any").fallback_to(-1),
   };
+}
+
+std::vector<ParamSpec> mobility_params() {
+  return {int_param("min", "fewest independent tool directions (the generic rank of the tool's Jacobian)").require().within(0, 6),
+          flag_param("includeBase", "a base's own joints count too").fallback_to(0)};
 }
 
 // the declared parameters of the filter class `name`
@@ -113,6 +119,21 @@ void EndPointFilter::read(const PFile& p, const std::string& ctx) { read_range(p
 
 bool EndPointFilter::acceptable(const Configuration& c) const { return within(count_end_points(c), min, max); }
 
+void MobilityFilter::read(const PFile& p, const std::string& ctx) {
+  const ParamReader r(p, ctx, declared(name()));
+  min = r.integer_unchecked("min");
+  if (!r.spec("min").range.contains(min)) {
+    bad_value(p, ctx, "min", "expected `min` between 0 and 6, found " + std::to_string(min));
+  }
+  include_base = r.flag("includeBase");
+}
+
+bool MobilityFilter::acceptable(const Mechanism& mech) const {
+  for (const EndEffector& e : mech.end_effectors)
+    if (tool_mobility(mech, e, include_base) < min) return false;
+  return true;
+}
+
 void ModuleRedundancyFilter::read(const PFile& p, const std::string& ctx) {
   const ParamReader r(p, ctx, declared(name()));
   const int n = r.integer_unchecked("numIllegalPairs");
@@ -159,6 +180,8 @@ Registry<CfgFilterFactory>& cfg_filter_registry() {
     // the tutorial spells it both ways
     r.add({"endPointFiter", "the tutorial's other spelling of endPointFilter", range_params("end effectors"), {}, {}},
           [] { return std::unique_ptr<CfgFilter>(new EndPointFilter); });
+    r.add({"mobilityFilter", "every tool moves in at least min independent directions (d2k's)", mobility_params(), {}, {}},
+          [] { return std::unique_ptr<CfgFilter>(new MobilityFilter); });
     r.add({"moduleRedundancyFilter", "no attachment joins an illegal pair of module types", redundancy_params(), {}, {}},
           [] { return std::unique_ptr<CfgFilter>(new ModuleRedundancyFilter); });
     return r;

@@ -97,7 +97,7 @@ TEST(Plugins, UnknownTypesMentionPlugins) {
   const CommandResult r = d2k_command("synth " + (dir / "pm.p").string() + " --budget 24 --quiet --out " +
                                       (dir / "run").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("expected a cfgFilter class (dofFilter, endPointFilter, endPointFiter, moduleRedundancyFilter) "
+  EXPECT_NE(r.out.find("expected a cfgFilter class (dofFilter, endPointFilter, endPointFiter, mobilityFilter, moduleRedundancyFilter) "
                        "for `class`, found `maxModulesFilter`; plugins loaded: none; a type from a plugin needs "
                        "--plugin LIB.so or the p-file's `plugins`"),
             std::string::npos)

@@ -185,7 +185,7 @@ TEST(Conformance, EveryTaskTypeRunsASampleAndEveryMetricIsFinite) {
 
 // a section giving each declared number its range's low end (or 1), and pair-free lists
 std::string section_for(const TypeInfo& info) {
-  std::string text = "#filter0\nchar class[] = \"" + info.name + "\";\n";
+  std::string text = "#filter0\n";
   for (const ParamSpec& s : info.params) {
     if (s.name.find('<') != std::string::npos || !s.required) continue;
     const double low = std::isfinite(s.range.min) ? s.range.min : 1;

@@ -31,7 +31,7 @@ TEST(Types, JsonHoldsEveryKindWithDeclarations) {
     for (const auto& t : j[kind]) EXPECT_EQ(t["origin"], "built in") << t["name"];
   }
   EXPECT_EQ(j.size(), 9u);
-  EXPECT_EQ(j["metric"].size(), 13u);
+  EXPECT_EQ(j["metric"].size(), 14u);
   // the sriController's mu: a positive double a task parameter may set, default 0.1
   const nlohmann::json& sri = j["controller"][0];
   EXPECT_EQ(sri["name"], "sriController");

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # one test binary per area (tests/<area>/*_test.cc), so a failing area is easy to spot
 set(D2K_TEST_ENV "D2K_SOURCE_DIR=${PROJECT_SOURCE_DIR};D2K_BINARY=$<TARGET_FILE:d2k>")
-foreach(area io model mjcf sim synth cli report)
+foreach(area base io model mjcf sim synth cli report)
   file(GLOB D2K_${area}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cc)
   if(D2K_${area}_TESTS)
     add_executable(test_${area} ${D2K_${area}_TESTS})
@@ -21,6 +21,18 @@ foreach(area io model mjcf sim synth cli report)
     gtest_discover_tests(test_${area} PROPERTIES ENVIRONMENT "${D2K_TEST_ENV}" DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# the conformance test over every registered type (tests/conformance): linked against
+# libd2k.so, as the command is, so that it can load plugins into the same registries
+add_executable(test_conformance conformance/conformance_test.cc)
+target_link_libraries(test_conformance PRIVATE d2k_shared GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_conformance PRIVATE D2K_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_conformance PROPERTIES ENVIRONMENT "${D2K_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# plugins for the loader's tests: test_cli runs the d2k command with them
+add_subdirectory(plugins)
+add_dependencies(test_cli d2k_test_plugins)
+target_compile_definitions(test_cli PRIVATE D2K_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 
 # script-driven tests (tests/scripts/*.sh): each gets the d2k binary and the source tree
 file(GLOB D2K_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.sh)
@@ -44,3 +56,13 @@ endforeach()
 add_test(NAME cmake.user_project
   COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/cmake_user -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_user/check_install.cmake)
+
+# the example plugin (tasks/plugin_example) built against an installed d2k and run with it
+add_test(NAME plugin.example
+  COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plugin_example -DCONFORMANCE=$<TARGET_FILE:test_conformance> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example/check_plugin_example.cmake)
+
+# the layering check refuses an include that runs upward (a copy of the tree with one added)
+add_test(NAME layers.upward_include_fails
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/layers
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake)

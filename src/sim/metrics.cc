@@ -45,11 +45,45 @@ const std::array<MetricInfo, kNumMetrics>& metric_infos() {
   return all;
 }
 
-const MetricInfo* find_metric(const std::string& name) {
-  for (const auto& m : metric_infos())
-    if (name == m.name) return &m;
-  return nullptr;
+Registry<MetricInfo>& metric_registry() {
+  static Registry<MetricInfo> r = [] {
+    // built in, even when a plugin touches the registry first
+    const OriginScope builtin("built in");
+    Registry<MetricInfo> r("metric");
+    for (const MetricInfo& m : metric_infos()) {
+      TypeInfo info{m.name, m.meaning, {}, {{"unit", m.unit}, {"sampled", m.per_step ? "each step" : "once"}}, {}};
+      if (m.per_step) {
+        info.facts.push_back({"default mode", to_string(m.natural)});
+        info.facts.push_back({"INTEGRAL unit", m.integral_unit});
+      }
+      r.add(std::move(info), m);
+    }
+    return r;
+  }();
+  return r;
 }
+
+namespace {
+
+std::vector<const MetricInfo*>& plugin_metric_list() {
+  static std::vector<const MetricInfo*> list;
+  return list;
+}
+
+}  // namespace
+
+const MetricInfo& add_metric(const char* name, const char* unit, const char* meaning, MetricMeasure measure) {
+  MetricInfo m{static_cast<MetricId>(kNumMetrics + plugin_metric_list().size()), name, unit, meaning, false,
+               MetricMode::None, "", measure};
+  const MetricInfo& added =
+      metric_registry().add({name, meaning, {}, {{"unit", unit}, {"sampled", "once"}}, {}}, m);
+  plugin_metric_list().push_back(&added);
+  return added;
+}
+
+const std::vector<const MetricInfo*>& plugin_metrics() { return plugin_metric_list(); }
+
+const MetricInfo* find_metric(const std::string& name) { return metric_registry().find(name); }
 
 const char* unit_of(const MetricInfo& info, MetricMode mode) {
   return mode == MetricMode::Integral ? info.integral_unit : info.unit;

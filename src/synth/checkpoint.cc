@@ -34,7 +34,7 @@ json state_json(const CheckpointState& c) {
             {"groupStart", c.tracker.group_start},
             {"firstFeasible", c.tracker.first_feasible ? json(*c.tracker.first_feasible) : json(nullptr)},
             {"stopped", c.tracker.stopped}};
-  return {{"d2kCheckpoint", kVersion},
+  json j = {{"d2kCheckpoint", kVersion},
           {"pmFile", c.pm_file},
           {"pmHash", c.pm_hash},
           {"seed", c.seed},
@@ -52,12 +52,23 @@ json state_json(const CheckpointState& c) {
           {"evaluationSeconds", c.evaluation_seconds},
           {"stop", c.stop},
           {"firstFeasibleAll", c.first_feasible_all ? json(*c.first_feasible_all) : json(nullptr)}};
+  // only a run with plugins records them (the files of runs without stay as they were)
+  if (!c.plugins.empty()) j["plugins"] = c.plugins;
+  return j;
 }
 
 CheckpointState read_state(const json& j, const Reader& r) {
   CheckpointState c;
   c.pm_file = r.text(j, "", "pmFile");
   c.pm_hash = r.unsigned64(j, "", "pmHash");
+  if (j.contains("plugins")) {
+    const json& plugins = j["plugins"];
+    if (!plugins.is_array()) r.fail_value("/plugins", "a list of plugin files", plugins);
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      if (!plugins[i].is_string()) r.fail_value("/plugins/" + std::to_string(i), "a plugin file", plugins[i]);
+      c.plugins.push_back(plugins[i].get<std::string>());
+    }
+  }
   c.seed = r.unsigned64(j, "", "seed");
   if (!r.at(j, "", "budget").is_null()) c.budget = static_cast<int>(r.integer(j, "", "budget", 1, INT_MAX));
   c.random_search = r.flag(j, "", "randomSearch");

@@ -14,6 +14,7 @@
 #include <memory>
 #include <unordered_set>
 
+#include "d2k/base/plugin_loader.h"
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/named_file.h"
@@ -23,6 +24,7 @@
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
+#include "d2k/sim/task_types.h"
 #include "d2k/synth/checkpoint.h"
 #include "d2k/synth/checkpoint_check.h"
 #include "d2k/synth/checkpoint_journal.h"
@@ -69,10 +71,6 @@ class Synthesizer {
         resume_(std::move(resume)) {
     s_ = read_pm_settings(pfile_);
     seed_ = opt_.seed ? *opt_.seed : s_.random_seed >= 0 ? static_cast<std::uint64_t>(s_.random_seed) : 1;
-    if (s_.eval_type != "pathEvaluator") {
-      throw InputError(pfile_.value_location("", "evalType"),
-                       "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type));
-    }
     filters_ = make_cfg_filters(s_.filters, pfile_);
     for (const auto& f : filters_)
       if (f->judges_mechanism()) mechanism_filters_.push_back(f.get());
@@ -80,6 +78,11 @@ class Synthesizer {
     all_groups_.emplace(s_.metrics, s_.selection_mode, *std::max_element(groups.begin(), groups.end()));
     PFile task_file = named(s_.eval_param_file, "evalParamFile", [&] { return PFile::read(s_.eval_param_file); });
     task_ = read_task(task_file);
+    // the evaluator the pm names: one registered (the evaluator p-file's plugins are loaded now)
+    if (!evaluator_registry().find(s_.eval_type)) {
+      throw InputError(pfile_.value_location("", "evalType"),
+                       "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type) + "; " + plugins_note());
+    }
     for (const auto& w : task_file.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
     for (const auto& w : pfile_.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
     if (static_cast<int>(task_.task_params.size()) != s_.num_task_params) {
@@ -449,6 +452,7 @@ class Synthesizer {
     CheckpointState c;
     c.pm_file = pm_file_;
     c.pm_hash = text_hash(pm_text_);
+    c.plugins = loaded_plugins();
     c.seed = seed_;
     c.budget = opt_.budget;
     c.random_search = opt_.random_search;
@@ -852,6 +856,14 @@ SynthSummary resume_synthesis(const std::string& out_dir, const SynthOptions& op
   // locked before the checkpoint is read and anything in the folder changes
   auto folder = std::make_unique<RunFolder>(out_dir, FolderUse::Resume);
   Checkpoint c = read_checkpoint(out_dir);
+  // the run's plugins before its p-files are read again: they name the plugins' types
+  for (const std::string& plugin : c.plugins) {
+    try {
+      load_plugin(plugin);
+    } catch (const PluginError& e) {
+      throw InputError({path, 0, 0}, std::string("expected the run's plugins to load: ") + e.what());
+    }
+  }
   if (c.pm_hash != text_hash(read_text_file(c.pm_file))) {
     throw InputError({path, 0, 0}, "expected the pm p-file " + c.pm_file + " unchanged since the run began");
   }

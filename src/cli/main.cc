@@ -38,11 +38,15 @@ const std::vector<Command>& commands() {
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",
        "usage: d2k report RUN_DIR [-o REPORT.html] [--pm PM.p] [--components DB] [--pairs N] [--no-render]\n"
-       "  Reads the folder d2k synth wrote (evaluations.csv, optimal.l, pop.l, optimal/, pm.p) and writes\n"
-       "  one HTML file (default RUN_DIR/report.html) that opens without a network: metric values over\n"
-       "  the run, requirement group advances, Pareto plots of the feasibly-optimal set (at most N\n"
-       "  metric pairs, default 6), module types over the run, and each optimal design with its\n"
-       "  render, module tree, mass, DOF, metric values and links to its .l and MJCF files.\n",
+       "                [--watch]\n"
+       "  Reads the folder d2k synth wrote (evaluations.csv, summary.json, optimal.l, pop.l, optimal/,\n"
+       "  pm.p) and writes one HTML file (default RUN_DIR/report.html) that opens without a network:\n"
+       "  the verdict, the run's facts, why evaluations fell short, metric values over the run and\n"
+       "  their histograms, requirement group advances, Pareto plots of the feasibly-optimal set (at\n"
+       "  most N metric pairs, default 6), module types over the run, and each optimal design with its\n"
+       "  render, module tree, mass, DOF, metric values and links to its .l and MJCF files. A run\n"
+       "  still going (another process holds RUN_DIR/d2k.lock) gets a banner and a page that reloads\n"
+       "  itself; --watch rewrites the page every 30 s until the run ends.\n",
        run_report},
       {"view", "a browser page showing a design in 3D and playing its trajectory (MuJoCo 3.x + three.js)",
        "usage: d2k view CFG.l -o DIR [--task TASK.p] [--record TRAJ.csv] [--components DB]\n"

@@ -24,85 +24,14 @@
 #include "d2k/report/svg_plot.h"
 #include "d2k/sim/metrics.h"
 #include "d2k/synth/pm_settings.h"
+#include "report_parts.h"
 
 namespace d2k {
-namespace {
+namespace report_detail {
 
-namespace fs = std::filesystem;
-
-// colours of series (Tableau 10), and of the faint context points
-const char* const kPalette[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
-constexpr const char* kFaint = "#9aa3ad";
 constexpr int kMaxSpreadSamples = 300;  // points of the population spread band
 constexpr int kUsageBins = 40;          // windows of the module usage plot
 constexpr size_t kMaxUsageTypes = 8;    // module types drawn; the rest are summed as "other"
-
-std::string fmt(double v, int digits = 4) {
-  if (std::isnan(v)) return "nan";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-const char* comparison_text(Comparison c) {
-  switch (c) {
-    case Comparison::Eq: return "=";
-    case Comparison::Ne: return "\u2260";
-    case Comparison::Lt: return "<";
-    case Comparison::Le: return "\u2264";
-    case Comparison::Ge: return "\u2265";
-    case Comparison::Gt: return ">";
-    case Comparison::Nop: return "";
-  }
-  return "";
-}
-
-PlotSeries series(const std::string& name, PlotMark mark, const std::string& color) {
-  PlotSeries s;
-  s.name = name;
-  s.mark = mark;
-  s.color = color;
-  return s;
-}
-
-PlotAxis axis(const std::string& label, const std::string& unit) {
-  PlotAxis a;
-  a.label = label;
-  a.unit = unit;
-  return a;
-}
-
-// one pm metric as the report shows it
-struct MetricColumn {
-  MetricSpec spec;
-  std::string column;  // as in evaluations.csv: name or name.MODE
-  std::string unit;    // of the metric in its mode (unit_of: energyMetric.MAX in W, .INTEGRAL in J)
-  int group = 0;       // requirement group
-  bool higher_better() const { return spec.scale > 0; }
-  PlotAxis axis() const { return d2k::axis(column, unit); }
-  std::string requirement() const {
-    if (spec.op == Comparison::Nop) return "none (objective)";
-    return std::string(comparison_text(spec.op)) + " " + fmt(spec.thresh, 6) + (unit == "-" ? "" : " " + unit);
-  }
-};
-
-// an optimal design with what the report found of it
-struct OptimalDesign {
-  PopulationEntry entry;
-  std::optional<std::uint64_t> birth;  // from its optimal/design<birth>.l file
-  fs::path l_file, xml_file;           // empty when absent
-};
-
-struct Run {
-  fs::path dir;
-  PmSettings settings;
-  std::vector<MetricColumn> metrics;
-  RunLog log;
-  std::vector<PopulationEntry> population;  // pop.l (may be empty)
-  std::vector<OptimalDesign> optimal;
-  int num_groups = 1;
-};
 
 // the pm's metrics, checked against the log's columns
 std::vector<MetricColumn> metric_columns(const PmSettings& s, const RunLog& log, const std::string& log_file) {
@@ -156,29 +85,47 @@ std::vector<OptimalDesign> optimal_designs(const fs::path& dir) {
   return out;
 }
 
+// RUN_DIR/summary.json, written as a run's last file; none while the run is going or when it
+// was stopped short
+std::optional<nlohmann::json> read_summary(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(read_text_file(file.string()), nullptr, false);
+  if (!j.is_object()) throw InputError({file.string(), 0, 0}, "expected summary.json as d2k synth writes it (a JSON object), found other text");
+  return j;
+}
+
+// evaluations.csv; while the run is going a last line may be half written, and is left out
+RunLog read_log(const std::string& file, RunState state) {
+  if (state != RunState::Going) return read_run_log(file);
+  std::string text = read_text_file(file, kMaxRunLogBytes);
+  text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  return parse_run_log(text, file);
+}
+
 Run read_run(const std::string& run_dir, const ReportOptions& o) {
   Run r;
   r.dir = run_dir;
+  r.status = run_status(run_dir);
   const std::string pm = o.pm_file.empty() ? (r.dir / "pm.p").string() : o.pm_file;
   if (o.pm_file.empty() && !fs::exists(pm)) {
     throw InputError({run_dir, 0, 0}, "expected the run's pm p-file pm.p in the run folder (d2k synth writes it; "
                                       "or name it with --pm), found none");
   }
+  r.pm_file = pm;
   r.settings = read_pm_settings(PFile::read(pm));
   const std::string log_file = (r.dir / "evaluations.csv").string();
-  r.log = read_run_log(log_file);
+  r.log = read_log(log_file, r.status.state);
   r.metrics = metric_columns(r.settings, r.log, log_file);
   for (const auto& m : r.metrics) r.num_groups = std::max(r.num_groups, m.group + 1);
+  // pop.l and optimal.l are written at the end of a run: a run going or stopped has none yet
+  const bool finished = r.status.state == RunState::Finished;
   if (fs::exists(r.dir / "pop.l")) r.population = read_population((r.dir / "pop.l").string());
-  r.optimal = optimal_designs(r.dir);
+  if (finished || fs::exists(r.dir / "optimal.l")) r.optimal = optimal_designs(r.dir);
+  if (finished) r.summary = read_summary(r.dir);
   return r;
 }
-
-// value clipped into the shown range of a metric
-struct ShownRange {
-  double lo, hi;
-  double clip(double v) const { return std::min(hi, std::max(lo, v)); }
-};
 
 ShownRange shown_range(const Run& r, size_t m) {
   double lo = INFINITY, hi = -INFINITY;
@@ -306,18 +253,7 @@ std::string group_plot(const Run& r) {
     g.x.push_back(static_cast<double>(row.index));
     g.y.push_back(row.group);
   }
-  // share of feasible evaluations in the last popSize, scaled to the group axis' top
-  PlotSeries f = series("feasible share of last popSize (0 to top)", PlotMark::Line, kPalette[4]);
-  f.size = 1.2;
-  const size_t window = static_cast<size_t>(std::max(1, r.settings.pop_size));
-  const size_t stride = std::max<size_t>(1, r.log.rows.size() / kMaxSpreadSamples);
-  for (size_t i = 0; i < r.log.rows.size(); i += stride) {
-    int feasible = 0, count = 0;
-    for (size_t k = i + 1 > window ? i + 1 - window : 0; k <= i; ++k, ++count) feasible += r.log.rows[k].feasible;
-    f.x.push_back(static_cast<double>(r.log.rows[i].index));
-    f.y.push_back(p.y.hi * feasible / std::max(count, 1));
-  }
-  p.series = {f, g};
+  p.series = {g};
   p.markers = group_markers(r);
   return plot_svg(p);
 }
@@ -338,15 +274,19 @@ std::string pareto_plot(const Run& r, size_t i, size_t j) {
     pop.x.push_back(e.metrics[i]);
     pop.y.push_back(e.metrics[j]);
   }
-  PlotSeries opt = series("feasibly optimal", PlotMark::Dots, kPalette[2]);
-  opt.size = 4.5;
+  // the optimal set: red when a design meets every requirement, orange when it is optimal in
+  // the run's last group only
+  PlotSeries feasible = series("optimal, meets every requirement", PlotMark::Dots, kPalette[2]);
+  PlotSeries short_of = series("optimal, misses a requirement", PlotMark::Dots, kPalette[1]);
   for (const auto& d : r.optimal) {
     if (d.entry.metrics.size() <= std::max(i, j)) continue;
+    PlotSeries& opt = meets_every_requirement(r, d.entry.metrics) ? feasible : short_of;
     opt.x.push_back(d.entry.metrics[i]);
     opt.y.push_back(d.entry.metrics[j]);
     opt.labels.push_back(d.birth ? "#" + std::to_string(*d.birth) : "");
   }
-  p.series = {pop, opt};
+  feasible.size = short_of.size = 4.5;
+  p.series = {pop, short_of, feasible};
   return plot_svg(p);
 }
 
@@ -470,8 +410,12 @@ std::string link(const fs::path& target, const fs::path& html_dir) {
 std::string design_card(const Run& r, const OptimalDesign& d, size_t k, const ComponentDB* db,
                         const std::string& db_error, const fs::path& html_dir, const ReportOptions& o) {
   const std::string name = d.birth ? "design #" + std::to_string(*d.birth) : "optimal entry " + std::to_string(k + 1);
+  // a check only for a design that meets every requirement of every group
+  const bool every = meets_every_requirement(r, d.entry.metrics);
   std::string out = "<article class=\"design\" id=\"design" + (d.birth ? std::to_string(*d.birth) : "-" + std::to_string(k)) +
-                    "\"><h3>" + html_escape(name) + "</h3>";
+                    "\"><h3>" + html_escape(name) +
+                    (every ? " <span class=\"optimal\">\u2714 optimal, meets every requirement</span>"
+                           : " <span class=\"short\">optimal in its group, misses a requirement</span>") + "</h3>";
 
   // the picture
   if (o.render && d.xml_file.empty()) {
@@ -549,11 +493,137 @@ ul.tree { padding-left: 0; }
 .conn { color: #888; font-family: "DejaVu Sans Mono", monospace; }
 .note { color: #8a6d3b; font-size: 12px; }
 .files a { margin-right: 6px; }
+.banner { padding: 10px 28px; font-size: 14px; }
+.banner.going { background: #fff3cd; color: #664d03; border-bottom: 1px solid #e6cf8b; }
+.banner.stopped { background: #f8d7da; color: #58151c; border-bottom: 1px solid #e4a5ab; }
+.verdict { margin-top: 18px; padding: 12px 16px; border: 2px solid; background: #fff; }
+.verdict.feasible { border-color: #1e7b34; }
+.verdict.infeasible { border-color: #b3261e; }
+.verdict.pending { border-color: #8a6d3b; }
+.verdict h2 { border: none; margin: 0 0 6px 0; padding: 0; }
+.verdict p { margin: 4px 0; }
+span.optimal { color: #1e7b34; font-size: 13px; }
+span.short { color: #b36b00; font-size: 13px; }
 )";
 
-}  // namespace
+// requirements and their groups
+std::string requirements_section(const Run& r) {
+  std::string h = "<section id=\"requirements\"><h2>Metrics and requirements</h2><table><tr><th>group</th><th>metric</th>"
+                  "<th>unit</th><th>requirement</th><th>better</th><th>clip range</th><th>group entered at evaluation</th></tr>";
+  for (const auto& mc : r.metrics) {
+    std::string entered = "not reached";
+    for (const auto& row : r.log.rows) {
+      if (row.group >= mc.group) {
+        entered = mc.group == 0 ? "0 (start)" : std::to_string(row.index);
+        break;
+      }
+    }
+    h += "<tr><td class=\"num\">" + std::to_string(mc.group) + "</td><td>" + html_escape(mc.column) + "</td><td>" +
+         html_escape(mc.unit) + "</td><td>" + html_escape(mc.requirement()) + "</td><td>" +
+         (mc.higher_better() ? "higher" : "lower") + "</td><td>" + fmt(mc.spec.min) + " \u2026 " + fmt(mc.spec.max) +
+         "</td><td>" + entered + "</td></tr>";
+  }
+  return h + "</table></section>";
+}
+
+// each metric over the run, then its histogram
+std::string metrics_section(const Run& r) {
+  std::string h = "<section id=\"metrics\"><h2>Metric values over the run</h2><div class=\"plots\">";
+  for (size_t m = 0; m < r.metrics.size(); ++m) {
+    h += "<figure>" + metric_plot(r, m) + "<figcaption>Grey: every successful evaluation; band and line: the 10\u201390 % "
+         "range and median of the last popSize evaluations; red steps: the best value among evaluations feasible for "
+         "their group; dashed purple lines: requirement group advances. Values are clipped to the metric's range in the "
+         "pm p-file.</figcaption></figure>";
+  }
+  h += "</div></section><section id=\"histograms\"><h2>Distribution of the metric values</h2><div class=\"plots\">";
+  for (size_t m = 0; m < r.metrics.size(); ++m) {
+    h += "<figure>" + histogram_plot(r, m) + "<figcaption>Successful evaluations per bin (values clipped to the shown "
+         "range), and those feasible for their group at the time; dashed: the requirement.</figcaption></figure>";
+  }
+  return h + "</div></section>";
+}
+
+std::string groups_section(const Run& r) {
+  const auto& rows = r.log.rows;
+  std::string h = "<section id=\"groups\"><h2>Requirement group advances</h2><div class=\"plots\"><figure>" + group_plot(r) +
+                  "<figcaption>The requirement group the pm works on after each evaluation.</figcaption></figure><figure>" +
+                  feasible_share_plot(r) + "<figcaption>The share of the last popSize evaluations that were feasible "
+                  "for their group, 0 to 1.</figcaption></figure></div><table><tr><th>evaluation</th>"
+                  "<th>from group</th><th>to group</th><th>requirements now met</th></tr>";
+  int advances = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].group <= rows[i - 1].group) continue;
+    ++advances;
+    std::string met;
+    for (const auto& mc : r.metrics)
+      if (mc.group >= rows[i - 1].group && mc.group < rows[i].group && mc.spec.op != Comparison::Nop)
+        met += (met.empty() ? "" : ", ") + mc.column + " " + mc.requirement();
+    h += "<tr><td class=\"num\">" + std::to_string(rows[i].index) + "</td><td class=\"num\">" +
+         std::to_string(rows[i - 1].group) + "</td><td class=\"num\">" + std::to_string(rows[i].group) + "</td><td>" +
+         html_escape(met) + "</td></tr>";
+  }
+  const int final_group = rows.empty() ? 0 : rows.back().group;
+  if (advances == 0) h += "<tr><td colspan=\"4\">no advance: the run stayed in group " + std::to_string(final_group) + "</td></tr>";
+  return h + "</table></section>";
+}
+
+// Pareto plots of the final feasibly-optimal set
+std::string pareto_section(const Run& r, const ReportOptions& o) {
+  std::string h = "<section id=\"pareto\"><h2>Final feasibly-optimal set</h2><div class=\"plots\">";
+  int pairs = 0;
+  for (size_t i = 0; i < r.metrics.size() && pairs < o.max_pairs; ++i) {
+    for (size_t j = i + 1; j < r.metrics.size() && pairs < o.max_pairs; ++j, ++pairs) {
+      h += "<figure>" + pareto_plot(r, i, j) + "<figcaption>" + html_escape(r.metrics[i].column) + ": " +
+           (r.metrics[i].higher_better() ? "higher" : "lower") + " is better; " + html_escape(r.metrics[j].column) + ": " +
+           (r.metrics[j].higher_better() ? "higher" : "lower") + " is better. Red: optimal designs that meet every "
+           "requirement, orange: optimal in the run's last group but missing a requirement (labels: birth index); "
+           "grey: the final population.</figcaption></figure>";
+    }
+  }
+  if (r.optimal.empty()) {
+    h += "<p class=\"note\">no optimal.l yet: d2k synth writes it at the end of the run</p>";
+  } else if (pairs == 0) {
+    h += std::string("<p class=\"note\">") + (r.metrics.size() < 2 ? "one metric only" : "--pairs 0") + ": no pairs plotted</p>";
+  }
+  return h + "</div></section>";
+}
+
+std::string modules_section(const Run& r) {
+  std::string h = "<section id=\"modules\"><h2>Module types over the run</h2><div class=\"plots\">";
+  if (r.log.has_modules && !r.log.rows.empty()) {
+    h += "<figure>" + module_usage_plot(r) + "<figcaption>Mean number of modules of each type per evaluated design, "
+         "in " + std::to_string(std::min<size_t>(kUsageBins, r.log.rows.size())) + " windows of the run.</figcaption></figure>";
+  } else if (!r.log.has_modules) {
+    h += "<p class=\"note\">this evaluations.csv has no modules column (logs of older d2k synth runs lack it), so module usage is unknown</p>";
+  }
+  return h + "</div></section>";
+}
+
+std::string designs_section(const Run& r, const ComponentDB* db, const std::string& db_error, const std::string& html_dir,
+                            const ReportOptions& o) {
+  std::string h = "<section id=\"designs\"><h2>Optimal designs</h2><div class=\"designs\">";
+  for (size_t k = 0; k < r.optimal.size() && static_cast<int>(k) < o.max_designs; ++k) {
+    h += design_card(r, r.optimal[k], k, db, db_error, html_dir, o);
+  }
+  if (static_cast<int>(r.optimal.size()) > o.max_designs) {
+    h += "<p class=\"note\">" + std::to_string(r.optimal.size() - o.max_designs) + " more designs in optimal.l are not shown</p>";
+  }
+  return h + "</div></section>";
+}
+
+// the page's head: a run still going reloads itself every kRefreshSeconds
+std::string page_head(const Run& r, const std::string& title) {
+  const std::string refresh = r.status.state == RunState::Going
+                                  ? "<meta http-equiv=\"refresh\" content=\"" + std::to_string(kRefreshSeconds) + "\"/>"
+                                  : "";
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"/>" + refresh +
+         "<link rel=\"icon\" href=\"data:,\"/><title>" + html_escape(title) + "</title><style>" + kStyle + "</style></head>";
+}
+
+}  // namespace report_detail
 
 std::string make_run_report(const std::string& run_dir, const std::string& html_dir, const ReportOptions& o) {
+  using namespace report_detail;
   const Run r = read_run(run_dir, o);
   std::optional<ComponentDB> db;
   std::string db_error;
@@ -569,100 +639,16 @@ std::string make_run_report(const std::string& run_dir, const std::string& html_
   for (const auto& row : rows) feasible += row.feasible, failed += !row.ok;
   const int final_group = rows.empty() ? 0 : rows.back().group;
   const std::string title = "d2k synthesis run " + fs::absolute(r.dir).lexically_normal().filename().string();
-
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"/><link rel=\"icon\" href=\"data:,\"/><title>" + html_escape(title) +
-                  "</title><style>" + kStyle + "</style></head><body>";
+  std::string h = page_head(r, title) + "<body>";
   h += "<header><h1>" + html_escape(title) + "</h1><p>" + std::to_string(rows.size()) + " evaluations (" +
        std::to_string(failed) + " failed, " + std::to_string(feasible) + " feasible at their time); requirement group " +
        std::to_string(final_group) + " of " + std::to_string(r.num_groups) + " at the end; " +
        std::to_string(r.optimal.size()) + " feasibly-optimal designs; popSize " + std::to_string(r.settings.pop_size) +
-       ". d2k " D2K_VERSION ".</p></header><main>";
-
-  // requirements and their groups
-  h += "<section id=\"requirements\"><h2>Metrics and requirements</h2><table><tr><th>group</th><th>metric</th><th>unit</th>"
-       "<th>requirement</th><th>better</th><th>clip range</th><th>group entered at evaluation</th></tr>";
-  for (const auto& mc : r.metrics) {
-    std::string entered = "not reached";
-    for (const auto& row : rows) {
-      if (row.group >= mc.group) {
-        entered = mc.group == 0 ? "0 (start)" : std::to_string(row.index);
-        break;
-      }
-    }
-    h += "<tr><td class=\"num\">" + std::to_string(mc.group) + "</td><td>" + html_escape(mc.column) + "</td><td>" +
-         html_escape(mc.unit) + "</td><td>" + html_escape(mc.requirement()) + "</td><td>" +
-         (mc.higher_better() ? "higher" : "lower") + "</td><td>" + fmt(mc.spec.min) + " \u2026 " + fmt(mc.spec.max) +
-         "</td><td>" + entered + "</td></tr>";
-  }
-  h += "</table></section>";
-
-  // metrics over the run
-  h += "<section id=\"metrics\"><h2>Metric values over the run</h2><div class=\"plots\">";
-  for (size_t m = 0; m < r.metrics.size(); ++m) {
-    h += "<figure>" + metric_plot(r, m) + "<figcaption>Grey: every successful evaluation; band and line: the 10\u201390 % "
-         "range and median of the last popSize evaluations; red steps: the best value among evaluations feasible for "
-         "their group; dashed purple lines: requirement group advances. Values are clipped to the metric's range in the "
-         "pm p-file.</figcaption></figure>";
-  }
-  h += "</div></section>";
-
-  // group advances
-  h += "<section id=\"groups\"><h2>Requirement group advances</h2><div class=\"plots\"><figure>" + group_plot(r) +
-       "<figcaption>The requirement group the pm works on after each evaluation, and the share of feasible "
-       "designs among the last popSize evaluations.</figcaption></figure></div><table><tr><th>evaluation</th>"
-       "<th>from group</th><th>to group</th><th>requirements now met</th></tr>";
-  int advances = 0;
-  for (size_t i = 1; i < rows.size(); ++i) {
-    if (rows[i].group <= rows[i - 1].group) continue;
-    ++advances;
-    std::string met;
-    for (const auto& mc : r.metrics)
-      if (mc.group >= rows[i - 1].group && mc.group < rows[i].group && mc.spec.op != Comparison::Nop)
-        met += (met.empty() ? "" : ", ") + mc.column + " " + mc.requirement();
-    h += "<tr><td class=\"num\">" + std::to_string(rows[i].index) + "</td><td class=\"num\">" +
-         std::to_string(rows[i - 1].group) + "</td><td class=\"num\">" + std::to_string(rows[i].group) + "</td><td>" +
-         html_escape(met) + "</td></tr>";
-  }
-  if (advances == 0) h += "<tr><td colspan=\"4\">no advance: the run stayed in group " + std::to_string(final_group) + "</td></tr>";
-  h += "</table></section>";
-
-  // Pareto plots of the final feasibly-optimal set
-  h += "<section id=\"pareto\"><h2>Final feasibly-optimal set</h2><div class=\"plots\">";
-  int pairs = 0;
-  for (size_t i = 0; i < r.metrics.size() && pairs < o.max_pairs; ++i) {
-    for (size_t j = i + 1; j < r.metrics.size() && pairs < o.max_pairs; ++j, ++pairs) {
-      h += "<figure>" + pareto_plot(r, i, j) + "<figcaption>" + html_escape(r.metrics[i].column) + ": " +
-           (r.metrics[i].higher_better() ? "higher" : "lower") + " is better; " + html_escape(r.metrics[j].column) + ": " +
-           (r.metrics[j].higher_better() ? "higher" : "lower") + " is better. Red: the feasibly-optimal designs "
-           "(labels: birth index); grey: the final population.</figcaption></figure>";
-    }
-  }
-  if (pairs == 0) {
-    h += std::string("<p class=\"note\">") + (r.metrics.size() < 2 ? "one metric only" : "--pairs 0") +
-         ": no pairs plotted</p>";
-  }
-  h += "</div></section>";
-
-  // module usage
-  h += "<section id=\"modules\"><h2>Module types over the run</h2><div class=\"plots\">";
-  if (r.log.has_modules && !rows.empty()) {
-    h += "<figure>" + module_usage_plot(r) + "<figcaption>Mean number of modules of each type per evaluated design, "
-         "in " + std::to_string(std::min<size_t>(kUsageBins, rows.size())) + " windows of the run.</figcaption></figure>";
-  } else {
-    h += "<p class=\"note\">this evaluations.csv has no modules column (logs of older d2k synth runs lack it), so module usage is unknown</p>";
-  }
-  h += "</div></section>";
-
-  // the optimal designs
-  h += "<section id=\"designs\"><h2>Optimal designs</h2><div class=\"designs\">";
-  for (size_t k = 0; k < r.optimal.size() && static_cast<int>(k) < o.max_designs; ++k) {
-    h += design_card(r, r.optimal[k], k, db ? &*db : nullptr, db_error, html_dir, o);
-  }
-  if (static_cast<int>(r.optimal.size()) > o.max_designs) {
-    h += "<p class=\"note\">" + std::to_string(r.optimal.size() - o.max_designs) + " more designs in optimal.l are not shown</p>";
-  }
-  h += "</div></section></main></body></html>\n";
-  return h;
+       ". d2k " D2K_VERSION ".</p></header>" + status_banner(r) + "<main>";
+  h += verdict_box(r) + run_facts(r) + outcome_section(r) + requirements_section(r) + metrics_section(r) +
+       groups_section(r) + pareto_section(r, o) + modules_section(r) +
+       designs_section(r, db ? &*db : nullptr, db_error, html_dir, o);
+  return h + "</main></body></html>\n";
 }
 
 }  // namespace d2k

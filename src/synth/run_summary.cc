@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <nlohmann/json.hpp>
 
 #include "d2k/sim/evaluation_json.h"
@@ -72,21 +73,75 @@ std::string not_feasible_verdict(const SynthSummary& s) {
   return text + advice;
 }
 
+const ExportedDesign* lightest_feasible(const SynthSummary& s) {
+  const ExportedDesign* lightest = nullptr;
+  for (const ExportedDesign& d : s.designs)
+    if (d.feasible && (!lightest || mass_of(d) < mass_of(*lightest))) lightest = &d;
+  return lightest;
+}
+
+// the verdict's design as summary.json's "best": every requirement it misses, with its margin
+nlohmann::json best_json(const SynthSummary& s) {
+  using nlohmann::json;
+  const std::size_t i = verdict_member(s);
+  if (i == std::string::npos) return nullptr;
+  const Individual& ind = s.population[i];
+  const std::vector<int> groups = requirement_groups(s.metrics, s.selection_mode);
+  json misses = json::array();
+  for (std::size_t k = 0; k < s.metrics.size() && k < ind.raw.size(); ++k) {
+    const MetricSpec& m = s.metrics[k];
+    if (satisfies(m, ind.raw[k])) continue;
+    const double margin = requirement_margin(m, ind.raw[k]);
+    misses.push_back({{"column", metric_column(m)}, {"unit", unit_of(m)}, {"value", std::isfinite(ind.raw[k]) ? json(ind.raw[k]) : json(nullptr)},
+                      {"op", to_string(m.op)}, {"thresh", m.thresh}, {"group", groups[k]},
+                      {"margin", std::isfinite(margin) ? json(margin) : json(nullptr)}});
+  }
+  json best = {{"birth", ind.birth}, {"file", nullptr}, {"feasible", false}, {"failed", ind.failed},
+               {"reason", ind.reason}, {"misses", misses}};
+  for (const ExportedDesign& d : s.designs) {
+    if (d.member != i) continue;
+    best["file"] = d.file;
+    best["feasible"] = d.feasible;
+  }
+  return best;
+}
+
+// 16 hexadecimal digits
+std::string hex_hash(std::uint64_t h) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 std::string pad(const std::string& text, std::size_t width) {
   return text.size() >= width ? text + "  " : text + std::string(width - text.size() + 2, ' ');
 }
 
 }  // namespace
 
+std::size_t verdict_member(const SynthSummary& s) {
+  if (s.optimal.empty()) return std::string::npos;
+  if (s.feasible) {
+    const ExportedDesign* d = lightest_feasible(s);
+    if (d) return d->member;
+  }
+  return best_member(s, GroupScoring(s.metrics, s.selection_mode, s.last_group));
+}
+
+std::string utc_timestamp(std::chrono::system_clock::time_point t) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&seconds, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
 std::string run_verdict(const SynthSummary& s) {
   if (!s.feasible) return not_feasible_verdict(s);
   int count = 0;
-  const ExportedDesign* lightest = nullptr;
-  for (const ExportedDesign& d : s.designs) {
-    if (!d.feasible) continue;
-    ++count;
-    if (!lightest || mass_of(d) < mass_of(*lightest)) lightest = &d;
-  }
+  for (const ExportedDesign& d : s.designs) count += d.feasible;
+  const ExportedDesign* lightest = lightest_feasible(s);
   std::string text = "feasible: " + std::to_string(count) + (count == 1 ? " design meets" : " designs meet") +
                      " every requirement";
   if (s.first_feasible) text += " (the first at evaluation " + std::to_string(*s.first_feasible) + ")";
@@ -165,6 +220,11 @@ std::string summary_json(const SynthSummary& s) {
                   {"stop", s.stop},
                   {"search", s.random_search ? "random" : "ga"},
                   {"seed", s.seed},
+                  {"threads", s.threads},
+                  {"d2k_version", D2K_VERSION},
+                  {"pm_hash", hex_hash(s.pm_hash)},
+                  {"date", s.date.empty() ? json(nullptr) : json(s.date)},
+                  {"best", best_json(s)},
                   {"requirements", requirements},
                   {"designs", designs},
                   {"groups", group_counts}};

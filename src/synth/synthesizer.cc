@@ -729,6 +729,8 @@ class Synthesizer {
     sum.eval_file = s_.eval_param_file;
     sum.groups = counts_;
     sum.threads = threads_;
+    sum.pm_hash = text_hash(pm_text_);
+    sum.date = utc_timestamp(std::chrono::system_clock::now());
     sum.stop = why;
     sum.seconds = elapsed();
     sum.evaluation_seconds = eval_seconds_;

@@ -19,6 +19,7 @@ trap 'rm -rf "$work"' EXIT
 "$d2k" synth "$src/tests/data/synth_run/pm.p" --out "$work/run" --seed 7 --threads 2 --quiet >/dev/null
 "$d2k" report "$work/run" -o "$work/run/report.html"
 "$d2k" view "$src/tasks/arm_path/robot.l" --task "$src/tasks/arm_path/eval.p" -o "$work/view"
-# 3 metrics, the group plot, 3 metric pairs and the module usage
+# 3 metrics and their histograms, the group and feasible share plots, 3 metric pairs and the
+# module usage
 node "$src/tools/js/browser_test.mjs" --report "$work/run/report.html" --view "$work/view" \
-  --artifacts "$artifacts" --plots 8
+  --artifacts "$artifacts" --plots 12

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,40 @@ TEST(RunSummary, JsonCarriesTheVerdictAndEveryDesign) {
   EXPECT_EQ(j["groups"][1]["filtered"]["dofFilter"], 4);
   s.first_feasible.reset();
   EXPECT_EQ(nlohmann::json::parse(summary_json(s))["first_feasible_evaluation"], nullptr);
+}
+
+TEST(RunSummary, JsonCarriesTheRunsMetadata) {
+  SynthSummary s = two_designs(0.5, 1.2);
+  s.threads = 3;
+  s.seed = 18;
+  s.pm_hash = 0xabc;
+  s.date = utc_timestamp(std::chrono::system_clock::from_time_t(1798308131));
+  const nlohmann::json j = nlohmann::json::parse(summary_json(s));
+  EXPECT_EQ(j["threads"], 3);
+  EXPECT_EQ(j["seed"], 18);
+  EXPECT_EQ(j["d2k_version"], D2K_VERSION);
+  EXPECT_EQ(j["pm_hash"], "0000000000000abc");
+  EXPECT_EQ(j["date"], "2026-12-26T18:02:11Z");
+}
+
+// the verdict's design in summary.json: the lightest feasible one, or the closest with what it
+// misses and by how much
+TEST(RunSummary, JsonNamesTheVerdictsDesignAndItsShortfalls) {
+  nlohmann::json j = nlohmann::json::parse(summary_json(two_designs(0.9, 0.8)));
+  EXPECT_EQ(j["best"]["file"], "optimal/design12.l");
+  EXPECT_TRUE(j["best"]["feasible"]);
+  EXPECT_TRUE(j["best"]["misses"].empty());
+
+  j = nlohmann::json::parse(summary_json(two_designs(1.34, 1.5)));
+  EXPECT_EQ(j["best"]["birth"], 12);
+  EXPECT_FALSE(j["best"]["feasible"]);
+  ASSERT_EQ(j["best"]["misses"].size(), 1u);
+  const nlohmann::json& miss = j["best"]["misses"][0];
+  EXPECT_EQ(miss["column"], "actuatorSaturationMetric.MAX");
+  EXPECT_DOUBLE_EQ(miss["value"].get<double>(), 1.34);
+  EXPECT_EQ(miss["op"], "<=");
+  EXPECT_EQ(miss["group"], 1);
+  EXPECT_NEAR(miss["margin"].get<double>(), -0.34, 1e-12);
 }
 
 }  // namespace

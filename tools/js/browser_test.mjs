@@ -143,6 +143,12 @@ try {
     else console.log('  plot ' + i + ': ' + s.colours + ' colours, ' + (100 * s.other).toFixed(1) + '% non-background');
   }
   check('every plot is drawn (not uniform)', plotsDrawn === nplots, plotsDrawn + ' of ' + nplots);
+  const verdict = page.locator('#verdict');
+  const verdictBox = (await verdict.count()) ? await verdict.boundingBox() : null;
+  const verdictText = verdictBox ? await verdict.innerText() : '';
+  check('verdict box at the top says feasible or not', verdictBox !== null && verdictBox.y < 300 &&
+        /^(Feasible|Not feasible|No verdict yet)/.test(verdictText), verdictBox ? 'y ' + verdictBox.y + ': ' + verdictText.slice(0, 60) : 'none');
+  if (verdictBox) await verdict.screenshot({ path: shot('report-verdict.png') });
   const images = page.locator('img.render');
   const nimages = await images.count();
   const decoded = await page.$$eval('img.render', (imgs) => imgs.filter((i) => i.complete && i.naturalWidth > 0).length);

@@ -74,6 +74,8 @@ struct SynthSummary {
   bool random_search = false;
   std::string eval_file;             // the evaluator p-file (evalParamFile), for `d2k eval`
   int threads = 1;                   // evaluation threads used
+  std::uint64_t pm_hash = 0;         // text_hash of the pm p-file's text
+  std::string date;                  // when the run ended, UTC, ISO 8601 ("2026-12-21T18:02:11Z")
   std::vector<GroupCounts> groups;  // per requirement group, since the run (or its resume) began
 };
 

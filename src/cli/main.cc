@@ -71,14 +71,20 @@ const std::vector<Command>& commands() {
        "  ratings, DOF count, end effectors and total mass.\n",
        run_show},
       {"export", "write a configuration as MJCF for MuJoCo 2.2.2 and 3.x",
-       "usage: d2k export CFG.l -o OUT.xml [--components DB] [--task TASK.p]\n"
+       "usage: d2k export CFG.l -o OUT.xml [--components DB] [--task TASK.p] [--actuators torque|position]\n"
+       "                  [--keyframes TRACE.csv [--key-interval S]]\n"
        "  Writes the robot's MJCF (checked by compiling it first) atomically to OUT.xml. With\n"
        "  --task the scene holds the task: the base at its origin, via points as sites,\n"
-       "  obstacles, and payloads in the tool's grasp.\n",
+       "  obstacles, and payloads in the tool's grasp. --actuators position: PD position servos\n"
+       "  (kp, kv and force limits from the motor and gearhead ratings, ctrlrange the joint limits)\n"
+       "  instead of torque motors, so the arm holds its pose in MuJoCo's simulate. --keyframes:\n"
+       "  the rows of a trajectory recorded by d2k eval --record as keyframes after \"initial\"\n"
+       "  (qpos, qvel, and ctrl for the actuators), one per row or per S seconds (docs/mujoco.md).\n",
        run_export},
       {"render", "draw a configuration to a PNG with MuJoCo's renderer",
        "usage: d2k render CFG.l -o OUT.png [--components DB] [--width W] [--height H]\n"
-       "  Renders offscreen; on a machine without a display run it under `xvfb-run -a`.\n",
+       "  Renders offscreen with EGL (Mesa's surfaceless platform): no display, X server or GPU\n"
+       "  needed.\n",
        run_render},
       {"eval", "evaluate a configuration on a task: every metric, trajectory recording and regression check",
        "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--strict] [--record TRAJ.csv]\n"

@@ -22,6 +22,60 @@ std::string numbers(std::initializer_list<double> values) {
   return s;
 }
 
+std::string numbers(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : " ") + mjcf_number(v);
+  return s;
+}
+
+// the joint's actuator and its force sensor. A position servo is a general actuator with an
+// affine bias (what MuJoCo 3's <position kp kv> compiles to; 2.2.2 has no kv), its control
+// range the joint's limits
+void write_actuator(XMLElement* actuators, XMLElement* sensors, const BodyJoint& j, MjcfActuators kind) {
+  const std::string name = j.name + "_motor";
+  const std::string force = numbers({-j.actuator->peak_effort, j.actuator->peak_effort});
+  XMLElement* a = actuators->InsertNewChildElement(kind == MjcfActuators::Torque ? "motor" : "general");
+  a->SetAttribute("name", name.c_str());
+  a->SetAttribute("joint", j.name.c_str());
+  a->SetAttribute("gear", "1");
+  if (kind == MjcfActuators::Torque) {
+    a->SetAttribute("ctrllimited", "true");
+    a->SetAttribute("ctrlrange", force.c_str());
+  } else {
+    const ServoGains g = servo_gains(*j.actuator, j.kind == Joint::Kind::Slide ? Joint::Kind::Slide : Joint::Kind::Hinge);
+    a->SetAttribute("gaintype", "fixed");
+    a->SetAttribute("gainprm", mjcf_number(g.kp).c_str());
+    a->SetAttribute("biastype", "affine");
+    a->SetAttribute("biasprm", numbers({0, -g.kp, -g.kv}).c_str());
+    a->SetAttribute("ctrllimited", j.lower < j.upper ? "true" : "false");
+    if (j.lower < j.upper) a->SetAttribute("ctrlrange", numbers({j.lower, j.upper}).c_str());
+  }
+  a->SetAttribute("forcelimited", "true");
+  a->SetAttribute("forcerange", force.c_str());
+  XMLElement* sf = sensors->InsertNewChildElement("actuatorfrc");
+  sf->SetAttribute("name", (name + "_frc").c_str());
+  sf->SetAttribute("actuator", name.c_str());
+}
+
+// the "initial" keyframe (qpos0 in body order; ctrl0 in actuator order, or empty), then the caller's
+void write_keyframes(XMLElement* section, const std::vector<double>& qpos0, const std::vector<double>& ctrl0,
+                     const std::vector<MjcfKeyframe>& keys) {
+  if (!qpos0.empty()) {
+    XMLElement* key = section->InsertNewChildElement("key");
+    key->SetAttribute("name", "initial");
+    key->SetAttribute("qpos", numbers(qpos0).c_str());
+    if (!ctrl0.empty()) key->SetAttribute("ctrl", numbers(ctrl0).c_str());
+  }
+  for (const MjcfKeyframe& k : keys) {
+    XMLElement* key = section->InsertNewChildElement("key");
+    key->SetAttribute("name", k.name.c_str());
+    key->SetAttribute("time", mjcf_number(k.time).c_str());
+    if (!k.qpos.empty()) key->SetAttribute("qpos", numbers(k.qpos).c_str());
+    if (!k.qvel.empty()) key->SetAttribute("qvel", numbers(k.qvel).c_str());
+    if (!k.ctrl.empty()) key->SetAttribute("ctrl", numbers(k.ctrl).c_str());
+  }
+}
+
 std::string vec(const Eigen::Vector3d& v) { return numbers({v.x(), v.y(), v.z()}); }
 
 std::string rgba(const Eigen::Vector4f& c) { return numbers({c[0], c[1], c[2], c[3]}); }
@@ -104,6 +158,13 @@ std::string mjcf_number(double v) {
   return std::string(buf, r.ptr);
 }
 
+ServoGains servo_gains(const ActuatorRating& rating, Joint::Kind kind) {
+  ServoGains g;
+  g.kp = rating.peak_effort / (kind == Joint::Kind::Slide ? kServoErrorAtPeakSlide : kServoErrorAtPeak);
+  g.kv = rating.max_speed > 0 ? rating.peak_effort / rating.max_speed : 0;
+  return g;
+}
+
 std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   XMLDocument doc;
   const std::string text = load_robot_template();
@@ -152,7 +213,7 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
 
   // bodies, nested in preorder: a stack of open elements by body index
   std::vector<XMLElement*> element(mech.bodies.size(), nullptr);
-  std::vector<double> qpos0;
+  std::vector<double> qpos0, ctrl0;  // the initial key: joint positions, and servo targets holding them
   int colliding = 0, scalar_joints = 0;
   for (size_t b = 0; b < mech.bodies.size(); ++b) {
     const Body& body = mech.bodies[b];
@@ -192,19 +253,8 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
       sv->SetAttribute("joint", j.name.c_str());
       if (!j.actuator) continue;
       je->SetAttribute("armature", mjcf_number(j.actuator->armature).c_str());
-      XMLElement* a = actuators->InsertNewChildElement("motor");
-      const std::string name = j.name + "_motor";
-      const std::string range = numbers({-j.actuator->peak_effort, j.actuator->peak_effort});
-      a->SetAttribute("name", name.c_str());
-      a->SetAttribute("joint", j.name.c_str());
-      a->SetAttribute("gear", "1");
-      a->SetAttribute("ctrllimited", "true");
-      a->SetAttribute("ctrlrange", range.c_str());
-      a->SetAttribute("forcelimited", "true");
-      a->SetAttribute("forcerange", range.c_str());
-      XMLElement* sf = sensors->InsertNewChildElement("actuatorfrc");
-      sf->SetAttribute("name", (name + "_frc").c_str());
-      sf->SetAttribute("actuator", name.c_str());
+      write_actuator(actuators, sensors, j, opt.actuators);
+      ctrl0.push_back(opt.actuators == MjcfActuators::Position ? j.initial : 0);
     }
     for (const auto& s : body.shapes) {
       XMLElement* g = e->InsertNewChildElement("geom");
@@ -238,13 +288,8 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
     x->SetAttribute("body1", mech.bodies[a].name.c_str());
     x->SetAttribute("body2", mech.bodies[b].name.c_str());
   }
-  if (!qpos0.empty()) {
-    XMLElement* key = child(root, "keyframe")->InsertNewChildElement("key");
-    key->SetAttribute("name", "initial");
-    std::string q;
-    for (double v : qpos0) q += (q.empty() ? "" : " ") + mjcf_number(v);
-    key->SetAttribute("qpos", q.c_str());
-  }
+  if (opt.actuators == MjcfActuators::Torque) ctrl0.clear();
+  write_keyframes(child(root, "keyframe"), qpos0, ctrl0, opt.keyframes);
   // contacts: four per colliding geom (floor, neighbours, mesh faces); rows: four per
   // contact (a pyramidal friction cone of condim 3) plus two per joint limit. The evaluator
   // fails a dynamic design that fills them rather than drop contacts; kinematic models

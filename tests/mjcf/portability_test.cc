@@ -13,6 +13,7 @@
 #include "d2k/mjcf/compiled_model.h"
 #include "d2k/mjcf/writer.h"
 #include "d2k/model/instantiate.h"
+#include "d2k/sim/trace_keyframes.h"
 #include "support/test_support.h"
 
 namespace d2k {
@@ -36,6 +37,21 @@ std::vector<std::string> exported_configurations() {
   return files;
 }
 
+// the arm_path robot as `d2k export --actuators position --keyframes` writes it: position servos
+// and its golden trajectory as keyframes (every 0.1 s)
+std::string servo_export_with_keyframes(const ComponentDB& db) {
+  const Mechanism mech = instantiate(read_configuration(D2K_SOURCE_DIR "/tasks/arm_path/robot.l"), db);
+  MjcfOptions o;
+  o.actuators = MjcfActuators::Position;
+  const CompileResult plain = compile_mjcf(to_mjcf(mech, o));
+  EXPECT_TRUE(plain.model) << plain.error;
+  if (!plain.model) return "";
+  const std::string golden = D2K_SOURCE_DIR "/tests/golden/arm_path.csv";
+  o.keyframes = trace_keyframes(parse_csv(read_text_file(golden), golden), plain.model->get(), o.actuators, 0.1, golden);
+  EXPECT_GT(o.keyframes.size(), 2u);
+  return to_mjcf(mech, o);
+}
+
 TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
   const ComponentDB db = read_component_db(D2K_SOURCE_DIR "/components/d2k.db");
   const test::ScratchDir tmp("portability");
@@ -45,15 +61,19 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
       << "run tools/setup.sh: it installs npm mujoco-js for this test";
   std::vector<std::string> xml_files;
   std::vector<std::shared_ptr<const CompiledModel>> models;
+  // named by folder too: every task has its robot.l
+  std::vector<std::pair<std::string, std::string>> exports;  // file name, MJCF
   for (const auto& cfg : exported_configurations()) {
-    SCOPED_TRACE(cfg);
-    const std::string xml = to_mjcf(instantiate(read_configuration(cfg), db));
+    const fs::path source(cfg);
+    exports.push_back({source.parent_path().filename().string() + "_" + source.stem().string() + ".xml",
+                       to_mjcf(instantiate(read_configuration(cfg), db))});
+  }
+  exports.push_back({"arm_path_servos_keyframes.xml", servo_export_with_keyframes(db)});
+  for (const auto& [name, xml] : exports) {
+    SCOPED_TRACE(name);
     const CompileResult r = compile_mjcf(xml);
     ASSERT_TRUE(r.model) << r.error;
-    // named by folder too: every task has its robot.l
-    const fs::path source(cfg);
-    const std::string path =
-        (dir / (source.parent_path().filename().string() + "_" + source.stem().string() + ".xml")).string();
+    const std::string path = (dir / name).string();
     std::ofstream(path) << xml;
     // MuJoCo 2.2.2's own tools
     auto [compile_rc, compile_out] =
@@ -87,6 +107,7 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
     EXPECT_EQ(j["nu"].get<int>(), m->nu);
     EXPECT_EQ(j["nsite"].get<int>(), m->nsite);
     EXPECT_EQ(j["nsensor"].get<int>(), m->nsensor);
+    EXPECT_EQ(j["nkey"].get<int>(), m->nkey);
     EXPECT_NEAR(j["mass"].get<double>(), mj_getTotalmass(m), 1e-9 * mj_getTotalmass(m));
     ++k;
   }

@@ -42,6 +42,33 @@ struct SceneBody {
   std::vector<SceneGeom> geoms;
 };
 
+// how the actuated joints are driven
+enum class MjcfActuators {
+  Torque,    // a motor: ctrl is the joint's effort (N m or N), limited to +-peak (what d2k simulates)
+  Position,  // a PD servo (general actuator): effort kp (ctrl - q) - kv qdot, limited to +-peak
+};
+
+// a servo's gains from its actuator's ratings (see docs/mujoco.md): it gives its peak effort
+// at a position error of kServoErrorAtPeak (rad for hinges, kServoErrorAtPeakSlide m for
+// slides), and brakes with its peak effort at its rated speed
+struct ServoGains {
+  double kp = 0;  // N m/rad or N/m: peak_effort / error at peak
+  double kv = 0;  // N m s/rad or N s/m: peak_effort / max_speed (0 without a speed rating)
+};
+constexpr double kServoErrorAtPeak = 0.05;        // rad
+constexpr double kServoErrorAtPeakSlide = 0.005;  // m
+ServoGains servo_gains(const ActuatorRating& rating, Joint::Kind kind);
+
+// a keyframe after the writer's own "initial" one; vectors in the compiled model's order (an
+// empty one leaves MuJoCo's default: qpos0, zero velocities and controls)
+struct MjcfKeyframe {
+  std::string name;
+  double time = 0;           // s
+  std::vector<double> qpos;  // nq
+  std::vector<double> qvel;  // nv
+  std::vector<double> ctrl;  // nu
+};
+
 struct MjcfOptions {
   std::string model_name = "d2k_robot";
   Pose base_pose = Pose::Identity();  // where the base module's frame sits in the world
@@ -51,6 +78,8 @@ struct MjcfOptions {
   std::vector<SceneMesh> meshes;
   std::vector<SceneGeom> obstacles;  // fixed in the world, world frame
   std::vector<SceneBody> bodies;
+  MjcfActuators actuators = MjcfActuators::Torque;
+  std::vector<MjcfKeyframe> keyframes;
   // textures (sky, checker floor): for people; building them is most of a compile, so the
   // models the evaluator compiles leave them out (the physics is the same)
   bool textures = true;
@@ -69,9 +98,10 @@ struct MjcfOptions {
 };
 
 // the MJCF document for this mechanism: bodies with explicit inertials, joints with explicit
-// limits, one motor actuator per actuated joint, joint position/velocity and actuator force
-// sensors, a site at every tool control point, a keyframe "initial", contact excludes for
-// bodies that touch by design and <size> fitted to the design
+// limits, one actuator per actuated joint (a motor, or a position servo: options.actuators),
+// joint position/velocity and actuator force sensors, a site at every tool control point, a
+// keyframe "initial" then options.keyframes, contact excludes for bodies that touch by design
+// and <size> fitted to the design
 // @throws std::runtime_error when the template cannot be read or parsed
 std::string to_mjcf(const Mechanism& mech, const MjcfOptions& options = {});
 

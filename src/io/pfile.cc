@@ -342,6 +342,11 @@ std::vector<std::string> PFile::contexts() const {
   return names;
 }
 
+std::vector<std::string> PFile::asked(const std::string& ctx) const {
+  const auto it = asked_.find(ctx);
+  return it == asked_.end() ? std::vector<std::string>{} : it->second;
+}
+
 const PFile::Variable* PFile::find(const std::string& ctx, const std::string& name) const {
   // what the readers ask for is what the file may hold: the names "did you mean" offers
   std::vector<std::string>& asked = asked_[ctx];

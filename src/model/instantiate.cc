@@ -5,12 +5,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "d2k/model/component_selection.h"
 #include "d2k/model/module_type.h"
 
 namespace d2k {
 namespace {
+
+// a length in messages: "0.0125"
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 // reflection through the module's x-z plane: handedness `right`
 const Eigen::Matrix3d kMirror = Eigen::Vector3d(1, -1, 1).asDiagonal();
@@ -90,12 +98,25 @@ class Builder {
                                       std::to_string(in.values[k]));
       }
     }
+    check_tube_wall(m, type, in.values);
     ModuleGeometry g = type.build(in);
     if (static_cast<int>(g.connectors.size()) != type.num_connectors) {
       throw std::logic_error(type.name + " built a different number of connectors than it declares");
     }
     if (mirror_it) mirror(g);
     return g;
+  }
+
+  // a tube's wall fits inside its radius: a thicker one is a mistake, not a solid tube
+  static void check_tube_wall(const Module& m, const ModuleType& type, const std::vector<double>& values) {
+    int diameter = -1, wall = -1;
+    for (size_t k = 0; k < type.params.size(); ++k) {
+      if (type.params[k].name == "outerDiameter") diameter = static_cast<int>(k);
+      if (type.params[k].name == "wallThickness") wall = static_cast<int>(k);
+    }
+    if (diameter < 0 || wall < 0 || values[wall] <= values[diameter] / 2) return;
+    throw InputError(m.where, "expected a wallThickness of " + m.type + " at most its outer radius (outerDiameter / 2 = " +
+                                  format_number(values[diameter] / 2) + " m), found " + format_number(values[wall]) + " m");
   }
 
   int add_body(const std::string& name, int parent, const Pose& world, int instance) {

@@ -426,9 +426,11 @@ class Simulation {
     const double dt = t_.dt;
     MetricTable& mt = ev_.metrics;
     double path_error = 0, angle_error = 0;
+    bool on_a_path = false;
     for (size_t f = 0; f < followers_.size(); ++f) {
       // tracking errors count from the path's start: the way there is not part of the path
       if (!followers_[f].at_start()) continue;
+      on_a_path = true;
       const TaskPath& p = *paths_[f];
       const Pose tcp = site_pose(data_, d_.tcp_site[p.end_point]);
       std::optional<Pose> frame;
@@ -436,8 +438,12 @@ class Simulation {
       path_error = std::max(path_error, followers_[f].cross_track_error(tcp.translation(), frame).norm());
       angle_error = std::max(angle_error, followers_[f].orientation_error(Eigen::Quaterniond(tcp.linear()), frame).norm());
     }
-    mt[int(MetricId::PathError)].add(path_error, dt);
-    mt[int(MetricId::OrientationError)].add(angle_error, dt);
+    // a step before any path started is no sample: MIN, AVG and RMS are over the paths alone
+    // (NaN for a design that never reaches a path's start)
+    if (on_a_path) {
+      mt[int(MetricId::PathError)].add(path_error, dt);
+      mt[int(MetricId::OrientationError)].add(angle_error, dt);
+    }
     double peak_sat = 0, cont_sat = 0, power = 0;
     for (size_t i = 0; i < actuated_.size(); ++i) {
       const int dof = actuated_[i];

@@ -94,6 +94,10 @@ class PFile {
   // (task parameters); int lookups round it to the nearest integer. value must be finite.
   void set_override(const std::string& ctx, const std::string& name, double value);
 
+  // the names lookups have asked for in ctx, defined or not, first ask first (what the
+  // readers read: tests compare them with the reference docs)
+  std::vector<std::string> asked(const std::string& ctx) const;
+
   // a variable no lookup has asked for
   struct Unused {
     SourceLocation where;      // of its name

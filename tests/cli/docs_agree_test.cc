@@ -1,13 +1,18 @@
-// Where the README and the docs state the same measurement, they state the same numbers: the
-// main job's time on two idle cores and its number of evaluations (README, tasks/README.md,
-// docs/synthesis-quality.md).
+// Where the README and the docs state a measurement, it is what the code gives and they give the
+// same numbers: the main job's time on two idle cores and its number of evaluations (README,
+// tasks/README.md, docs/synthesis-quality.md), the bundled arm_path robot's saturation and when
+// it peaks; and `d2k render --help` asks for no display server.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "d2k/io/input_error.h"
+#include "d2k/sim/trace.h"
+#include "support/test_support.h"
 
 namespace d2k {
 namespace {
@@ -46,6 +51,51 @@ TEST(DocsAgree, TheMainJobTakesTheSameTimeEverywhere) {
   ASSERT_EQ(budget.size(), 1u);
   ASSERT_EQ(task_evals.size(), 2u);
   EXPECT_LE(task_evals[1], budget[0]);
+}
+
+// tasks/README.md: robot.l "asks the shoulder for 2.39 times its peak torque (t = 0.12 s;
+// `actuatorSaturationMetric` MAX 2.39)"
+TEST(DocsAgree, TheArmPathRobotSaturatesAsTheTaskReadmeSays) {
+  const auto said = numbers("tasks/README.md", R"(asks the shoulder for ([0-9.]+) times its peak torque \(t = ([0-9.]+) s; `actuatorSaturationMetric` MAX ([0-9.]+)\))");
+  ASSERT_EQ(said.size(), 3u);
+  const test::ScratchDir tmp("docs_saturation");
+  const std::string trace_file = (tmp / "t.csv").string();
+  const std::string robot = D2K_SOURCE_DIR "/tasks/arm_path/robot.l";
+  const test::CommandResult eval =
+      test::d2k_command("eval " D2K_SOURCE_DIR "/tasks/arm_path/eval.p " + robot + " --json --record " + trace_file);
+  ASSERT_EQ(eval.status, 0) << eval.out;  // completed: saturation makes it infeasible for pm.p, not failed
+  const nlohmann::json e = nlohmann::json::parse(eval.out.substr(eval.out.find('{')));
+  EXPECT_TRUE(e["completed"]);
+  const double max = e["metrics"]["actuatorSaturationMetric"]["MAX"];
+  EXPECT_NEAR(max, said[0], 0.005);
+  EXPECT_NEAR(max, said[2], 0.005);
+  // when, and at which joint: the largest |effort| / peak over the recorded steps
+  const test::CommandResult show = test::d2k_command("show --json " + robot);
+  ASSERT_EQ(show.status, 0) << show.out;
+  const Trace t = parse_csv(read_text_file(trace_file), trace_file);
+  double worst = 0, when = -1;
+  std::string joint;
+  const nlohmann::json shown = nlohmann::json::parse(show.out);
+  for (const auto& j : shown["joints"]) {
+    if (!j.contains("actuator")) continue;
+    const size_t c = static_cast<size_t>(std::find(t.columns.begin(), t.columns.end(),
+                                                   "f:" + j["name"].get<std::string>() + "_motor") - t.columns.begin());
+    ASSERT_LT(c, t.columns.size());
+    for (const auto& row : t.rows) {
+      const double ratio = std::fabs(row[c]) / j["actuator"]["peak"].get<double>();
+      if (ratio > worst) worst = ratio, when = row[0], joint = j["name"];
+    }
+  }
+  EXPECT_NEAR(worst, max, 1e-9);
+  EXPECT_NEAR(when, said[1], 0.005);
+  EXPECT_EQ(joint, "m2_offsetElbow_q");  // the shoulder
+}
+
+TEST(DocsAgree, RenderHelpAsksForNoDisplayServer) {
+  const test::CommandResult r = test::d2k_command("render --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.find("xvfb"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("EGL"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -82,7 +82,10 @@ TEST(ExportReplay, PositionServosHoldThePoseWhereTorqueMotorsLetTheArmFall) {
   }
   EXPECT_EQ(a, 6);
   const double held = drift(*s, 0.5, 2.0), fallen = drift(*t, 0.5, 2.0);
-  EXPECT_LT(held, 0.05) << "rad";
+  // no joint moves as far as the servo's error at peak: no servo saturates
+  EXPECT_LT(held, kServoErrorAtPeak) << "rad";
+  // and the zero pose (straight up) holds too
+  EXPECT_LT(drift(*s, 0.0, 2.0), 1e-3) << "rad";
   EXPECT_GT(fallen, 0.5) << "rad";
 }
 

@@ -112,6 +112,20 @@ std::string not_evaluated_rows(const Run& r) {
 
 }  // namespace
 
+ShownRange shown_range(const Run& r, size_t m) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& row : r.log.rows) {
+    const double v = row.metrics[m];
+    if (!row.ok || !std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const MetricSpec& s = r.metrics[m].spec;
+  if (s.op != Comparison::Nop && std::isfinite(lo)) lo = std::min(lo, s.thresh), hi = std::max(hi, s.thresh);
+  if (!std::isfinite(lo)) return {s.min, s.max};
+  return {std::max(lo, s.min), std::min(hi, s.max)};
+}
+
 bool meets_every_requirement(const Run& r, const std::vector<double>& values) {
   if (values.size() < r.metrics.size()) return false;
   for (size_t m = 0; m < r.metrics.size(); ++m)

@@ -28,6 +28,7 @@
 
 namespace d2k {
 namespace report_detail {
+namespace {
 
 constexpr int kMaxSpreadSamples = 300;  // points of the population spread band
 constexpr int kUsageBins = 40;          // windows of the module usage plot
@@ -125,20 +126,6 @@ Run read_run(const std::string& run_dir, const ReportOptions& o) {
   if (finished || fs::exists(r.dir / "optimal.l")) r.optimal = optimal_designs(r.dir);
   if (finished) r.summary = read_summary(r.dir);
   return r;
-}
-
-ShownRange shown_range(const Run& r, size_t m) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& row : r.log.rows) {
-    const double v = row.metrics[m];
-    if (!row.ok || !std::isfinite(v)) continue;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  const MetricSpec& s = r.metrics[m].spec;
-  if (s.op != Comparison::Nop && std::isfinite(lo)) lo = std::min(lo, s.thresh), hi = std::max(hi, s.thresh);
-  if (!std::isfinite(lo)) return {s.min, s.max};
-  return {std::max(lo, s.min), std::min(hi, s.max)};
 }
 
 std::vector<PlotMarker> group_markers(const Run& r) {
@@ -620,6 +607,7 @@ std::string page_head(const Run& r, const std::string& title) {
          "<link rel=\"icon\" href=\"data:,\"/><title>" + html_escape(title) + "</title><style>" + kStyle + "</style></head>";
 }
 
+}  // namespace
 }  // namespace report_detail
 
 std::string make_run_report(const std::string& run_dir, const std::string& html_dir, const ReportOptions& o) {

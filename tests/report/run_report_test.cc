@@ -403,6 +403,16 @@ TEST_F(Report, FeasibleShareAxisRunsFromZeroToOne) {
   EXPECT_EQ(*std::max_element(y_ticks.begin(), y_ticks.end()), 1.0);
 }
 
+// --watch on a finished run writes the page once and ends
+TEST_F(Report, WatchOfAFinishedRunWritesOnce) {
+  const fs::path page = scratch("watch") / "r.html";
+  const CommandResult r = d2k_command("report " + run().string() + " --watch --no-render -o " + page.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.find("the run is going"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_regular_file(page));
+}
+
 // another process holds d2k.lock: a banner, a page that reloads itself, no verdict yet, and a
 // half-written last row of evaluations.csv left out
 TEST_F(Report, ARunStillGoingGetsABannerAndReloads) {

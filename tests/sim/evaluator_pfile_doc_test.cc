@@ -1,10 +1,11 @@
 // docs/evaluator-pfile.md lists what the evaluator p-file readers read: every variable they
-// ask for in the bundled tasks' eval.p and in tests/data/evaluator_pfile/every_variable.p (every
+// ask for in every bundled task's eval.p and in tests/data/evaluator_pfile/every_variable.p (every
 // branch of the readers) is in the page's table for its context or class, and every name in
 // the page's tables is asked for. A reader that learns a variable, or a page that lists one no
 // reader asks for, fails here.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <regex>
 #include <set>
@@ -76,9 +77,12 @@ std::map<std::string, std::set<std::string>> asked(const std::vector<std::string
 
 TEST(EvaluatorPfileDoc, TablesListExactlyWhatTheReadersRead) {
   const auto doc = documented();
-  const auto code = asked({D2K_SOURCE_DIR "/tasks/arm_path/eval.p", D2K_SOURCE_DIR "/tasks/payload_lift/eval.p",
-                           D2K_SOURCE_DIR "/tests/data/link_path/eval.p",
-                           D2K_SOURCE_DIR "/tests/data/evaluator_pfile/every_variable.p"});
+  std::vector<std::string> files = {D2K_SOURCE_DIR "/tests/data/link_path/eval.p",
+                                    D2K_SOURCE_DIR "/tests/data/evaluator_pfile/every_variable.p"};
+  for (const auto& task : std::filesystem::directory_iterator(D2K_SOURCE_DIR "/tasks")) {
+    if (std::filesystem::exists(task.path() / "eval.p")) files.push_back((task.path() / "eval.p").string());
+  }
+  const auto code = asked(files);
   for (const char* key : {"global", "#evaluator", "#pathEvaluator", "every evComponent", "path", "relativePath",
                           "payload", "collisionDetector", "sriController", "pidController", "DEsolver",
                           "rungeKutta4"}) {

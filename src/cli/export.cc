@@ -77,8 +77,8 @@ int run_export(const Args& args) {
   write_file_atomically(o.get("-o"), xml);
   const mjModel* m = c.model->get();
   std::cout << "wrote " << o.get("-o") << " (" << m->nbody - 1 << " bodies, " << m->njnt << " joints, " << m->nu
-            << (mo.actuators == MjcfActuators::Torque ? " torque motors, " : " position servos, ") << m->nkey
-            << " keyframes)\n";
+            << (mo.actuators == MjcfActuators::Torque ? " actuators (torque motors), " : " actuators (position servos), ")
+            << m->nkey << (m->nkey == 1 ? " keyframe)\n" : " keyframes)\n");
   return kOk;
 }
 

@@ -55,7 +55,7 @@ TEST(ExportReplay, PositionServosHoldThePoseWhereTorqueMotorsLetTheArmFall) {
   const fs::path servo = tmp / "servo.xml", motor = tmp / "motor.xml";
   CommandResult r = d2k_command(std::string("export ") + kRobot + " -o " + servo.string() + " --actuators position");
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("6 position servos"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 actuators (position servos)"), std::string::npos) << r.out;
   r = d2k_command(std::string("export ") + kRobot + " -o " + motor.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const auto s = load(servo), t = load(motor);

@@ -106,7 +106,8 @@ nil
 )
 nil
 
-; 2 exploding: a forearm 100 km thick: the first step gives non-finite positions
+; 2 exploding: a forearm 100 km thick (a solid rod: its wall is its radius): the first step gives
+; non-finite positions
 (
 
  (fixedBase nil ((0 1 0 const inherit (const 270 270 1 0))))
@@ -131,7 +132,7 @@ nil
    ((1 5 0 const inherit (const 0 0 1 0))))
 
  (hollowTube materialList1
-   ((var 0 7 3 0) (const 0.05 0.05 1 0) (const 1e5 1e5 1 0) (const 1e5 1e5 1 0))
+   ((var 0 7 3 0) (const 0.05 0.05 1 0) (const 1e5 1e5 1 0) (const 5e4 5e4 1 0))
    ((1 6 0 const inherit (const 0 0 1 0))))
 
  (inlineRevolute revoluteJointMat
@@ -208,7 +209,7 @@ nil
 )
 nil
 
-; 4 MuJoCo rejects it: a forearm 1e-30 m thick has a tube of size 0
+; 4 MuJoCo rejects it: a forearm 1e-30 m thick (solid) has a tube of size 0
 (
 
  (fixedBase nil ((0 1 0 const inherit (const 270 270 1 0))))
@@ -233,7 +234,7 @@ nil
    ((1 5 0 const inherit (const 0 0 1 0))))
 
  (hollowTube materialList1
-   ((var 0 7 3 0) (const 0.05 0.05 1 0) (const 1e-30 1e-30 1 0) (const 1e-30 1e-30 1 0))
+   ((var 0 7 3 0) (const 0.05 0.05 1 0) (const 1e-30 1e-30 1 0) (const 5e-31 5e-31 1 0))
    ((1 6 0 const inherit (const 0 0 1 0))))
 
  (inlineRevolute revoluteJointMat

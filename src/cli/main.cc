@@ -45,11 +45,15 @@ const std::vector<Command>& commands() {
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",
        "usage: d2k report RUN_DIR [-o REPORT.html] [--pm PM.p] [--components DB] [--pairs N] [--no-render]\n"
-       "  Reads the folder d2k synth wrote (evaluations.csv, optimal.l, pop.l, optimal/, pm.p) and writes\n"
-       "  one HTML file (default RUN_DIR/report.html) that opens without a network: metric values over\n"
-       "  the run, requirement group advances, Pareto plots of the feasibly-optimal set (at most N\n"
-       "  metric pairs, default 6), module types over the run, and each optimal design with its\n"
-       "  render, module tree, mass, DOF, metric values and links to its .l and MJCF files.\n",
+       "                [--watch]\n"
+       "  Reads the folder d2k synth wrote (evaluations.csv, summary.json, optimal.l, pop.l, optimal/,\n"
+       "  pm.p) and writes one HTML file (default RUN_DIR/report.html) that opens without a network:\n"
+       "  the verdict, the run's facts, why evaluations fell short, metric values over the run and\n"
+       "  their histograms, requirement group advances, Pareto plots of the feasibly-optimal set (at\n"
+       "  most N metric pairs, default 6), module types over the run, and each optimal design with its\n"
+       "  render, module tree, mass, DOF, metric values and links to its .l and MJCF files. A run\n"
+       "  still going (another process holds RUN_DIR/d2k.lock) gets a banner and a page that reloads\n"
+       "  itself; --watch rewrites the page every 30 s until the run ends.\n",
        run_report},
       {"view", "a browser page showing a design in 3D and playing its trajectory (MuJoCo 3.x + three.js)",
        "usage: d2k view CFG.l -o DIR [--task TASK.p] [--record TRAJ.csv] [--components DB]\n"
@@ -76,14 +80,20 @@ const std::vector<Command>& commands() {
        "  RUN/evaluations.csv) of the synth run in RUN, e.g. d2k show out#412 --config > d412.l\n",
        run_show},
       {"export", "write a configuration as MJCF for MuJoCo 2.2.2 and 3.x",
-       "usage: d2k export CFG.l -o OUT.xml [--components DB] [--task TASK.p]\n"
+       "usage: d2k export CFG.l -o OUT.xml [--components DB] [--task TASK.p] [--actuators torque|position]\n"
+       "                  [--keyframes TRACE.csv [--key-interval S]]\n"
        "  Writes the robot's MJCF (checked by compiling it first) atomically to OUT.xml. With\n"
        "  --task the scene holds the task: the base at its origin, via points as sites,\n"
-       "  obstacles, and payloads in the tool's grasp.\n",
+       "  obstacles, and payloads in the tool's grasp. --actuators position: PD position servos\n"
+       "  (kp, kv and force limits from the motor and gearhead ratings, ctrlrange the joint limits)\n"
+       "  instead of torque motors, so the arm holds its pose in MuJoCo's simulate. --keyframes:\n"
+       "  the rows of a trajectory recorded by d2k eval --record as keyframes after \"initial\"\n"
+       "  (qpos, qvel, and ctrl for the actuators), one per row or per S seconds (docs/mujoco.md).\n",
        run_export},
       {"render", "draw a configuration to a PNG with MuJoCo's renderer",
        "usage: d2k render CFG.l -o OUT.png [--components DB] [--width W] [--height H]\n"
-       "  Renders offscreen; on a machine without a display run it under `xvfb-run -a`.\n",
+       "  Renders offscreen with EGL (Mesa's surfaceless platform): no display, X server or GPU\n"
+       "  needed.\n",
        run_render},
       {"eval", "evaluate a configuration on a task: every metric, trajectory recording and regression check",
        "usage: d2k eval TASK.p CFG.l [--components DB] [--json] [--strict] [--record TRAJ.csv]\n"

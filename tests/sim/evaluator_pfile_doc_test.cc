@@ -61,6 +61,8 @@ std::map<std::string, std::set<std::string>> asked(const std::vector<std::string
   for (const std::string& f : files) {
     SCOPED_TRACE(f);
     const PFile p = PFile::read(f);
+    // a task of a plugin's evaluator (tasks/plugin_example) is the plugin's to document
+    if (p.get_string("", "evalType", "") != "pathEvaluator") continue;
     EXPECT_NO_THROW(read_task(p));
     for (const std::string& ctx : p.contexts()) {
       std::string key = ctx.empty() ? "global" : "#" + ctx;

@@ -75,6 +75,9 @@ std::string deterministic_summary(const std::string& text) {
   nlohmann::json j = nlohmann::json::parse(text);
   j.erase("seconds");
   j.erase("groups");
+  // when it ended and with how many threads: the run's facts, not its results
+  j.erase("date");
+  j.erase("threads");
   return j.dump(1);
 }
 

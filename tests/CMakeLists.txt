@@ -60,6 +60,7 @@ add_test(NAME cmake.user_project
 # the example plugin (tasks/plugin_example) built against an installed d2k and run with it
 add_test(NAME plugin.example
   COMMAND ${CMAKE_COMMAND} -DD2K_BUILD_DIR=${PROJECT_BINARY_DIR} -DD2K_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCXX=${CMAKE_CXX_COMPILER}
           -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/plugin_example -DCONFORMANCE=$<TARGET_FILE:test_conformance> -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example/check_plugin_example.cmake)
 
 # the layering check refuses an include that runs upward (a copy of the tree with one added)

@@ -28,7 +28,10 @@ endforeach()
 
 # the example, from the installed copy, built out of tree
 set(example ${prefix}/share/d2k/tasks/plugin_example)
-run(${CMAKE_COMMAND} -S ${example} -B ${SCRATCH}/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+# with d2k's own compiler: a plugin stamps its C++ ABI, which differs between g++ and clang++
+# (the sanitizer build is clang's)
+run(${CMAKE_COMMAND} -S ${example} -B ${SCRATCH}/build -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_CXX_COMPILER=${CXX})
 run(${CMAKE_COMMAND} --build ${SCRATCH}/build)
 set(plugin ${SCRATCH}/build/libd2k_example_plugin.so)
 set(d2k ${CMAKE_COMMAND} -E env --unset=D2K_DATA_DIR ${prefix}/bin/d2k)

@@ -4,13 +4,13 @@
 #include <cstdio>
 
 namespace d2k {
-namespace {
-
 std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
+
+namespace {
 
 ParamSpec make(const std::string& name, ParamType type, const std::string& unit, const std::string& doc) {
   ParamSpec s;

@@ -5,15 +5,6 @@
 #include <stdexcept>
 
 namespace d2k {
-namespace {
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  return buf;
-}
-
-}  // namespace
 
 ParamReader::ParamReader(const PFile& p, std::string ctx, const std::vector<ParamSpec>& specs)
     : p_(p), ctx_(std::move(ctx)), specs_(specs) {}

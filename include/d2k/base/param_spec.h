@@ -81,6 +81,9 @@ const ParamSpec* find_param(const std::vector<ParamSpec>& specs, const std::stri
 // (Vector) or R, I, J, K (Quaternion)
 std::vector<std::string> variable_names(const ParamSpec& s);
 
+// a number as declarations and their messages show it: up to 15 significant digits
+std::string number_text(double v);
+
 // "default 0.5", "default \"\"", "required" or "optional": how it reads in docs and `d2k types`
 std::string default_text(const ParamSpec& s);
 

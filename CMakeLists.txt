@@ -59,6 +59,14 @@ target_link_libraries(d2k PRIVATE d2k_lib)
 set(D2K_INSTALL_CMAKE_DIR lib/cmake/d2k)
 install(TARGETS d2k EXPORT d2kTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY components mjcf_templates tasks DESTINATION ${D2K_INSTALL_DATA_DIR})
+# d2k view's page and the npm files it copies (src/report/viewer_folder.cc), in the layout of
+# the source tree; the npm ones only when tools/js/node_modules is there (npm ci)
+install(FILES tools/js/viewer/index.html tools/js/viewer/viewer.mjs tools/js/viewer/strip.mjs DESTINATION ${D2K_INSTALL_DATA_DIR}/tools/js/viewer)
+foreach(npm_file mujoco-js/dist/mujoco_wasm.js three/build/three.module.js three/build/three.core.js
+        three/examples/jsm/controls/OrbitControls.js)
+  get_filename_component(npm_dir ${npm_file} DIRECTORY)
+  install(FILES tools/js/node_modules/${npm_file} DESTINATION ${D2K_INSTALL_DATA_DIR}/tools/js/node_modules/${npm_dir} OPTIONAL)
+endforeach()
 install(EXPORT d2kTargets NAMESPACE d2k:: DESTINATION ${D2K_INSTALL_CMAKE_DIR})
 configure_package_config_file(cmake/d2kConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/d2kConfig.cmake
   INSTALL_DESTINATION ${D2K_INSTALL_CMAKE_DIR} PATH_VARS D2K_INSTALL_DATA_DIR)

@@ -4,6 +4,7 @@
 // p-file is a pm's when it names evalParamFile and an evaluator's when it has #evaluator. A
 // problem is reported and checking goes on with the next step that does not depend on it.
 #include <algorithm>
+#include <cstdint>
 #include <cctype>
 #include <iostream>
 #include <map>
@@ -14,6 +15,8 @@
 #include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/pfile.h"
+#include "d2k/mjcf/compiled_model.h"
+#include "d2k/mjcf/writer.h"
 #include "d2k/model/instantiate.h"
 #include "d2k/model/module_type.h"
 #include "d2k/sim/task.h"
@@ -104,26 +107,44 @@ int top_level_forms(const std::string& text, int limit) {
   return forms;
 }
 
+// a module DB entry with every `var` parameter at the end of its range (at_max) or its start
+Module at_end_of_ranges(Module m, bool at_max) {
+  for (Parameter& p : m.params) {
+    if (!p.is_const) p.ival = at_max ? p.max_ival() : 0;
+  }
+  return m;
+}
+
 // a check of several files that goes on after a problem: each step that can fail on its own is
-// run by step(), which reports an InputError as the problem it is and counts it
+// run by step(), which reports an InputError as the problem it is and counts it against the
+// file it names; every file checked ends with one line, "FILE: ok (...)" or "FILE: N problems"
 class Checker {
  public:
   Checker(std::string components, bool strict) : components_(std::move(components)), strict_(strict) {}
 
-  int problems() const { return problems_; }
+  int problems() const { return total_; }
 
   void file(const std::string& path) {
-    step([&] {
-      const std::string text = read_text_file(path);
-      switch (kind_of(path, text)) {
-        case Kind::PFile: pfile(path); break;
-        case Kind::ComponentDB: component_db(path); break;
-        case Kind::Lisp: lisp(path, text); break;
-      }
-    });
+    if (!step([&] {
+          const std::string text = read_text_file(path);
+          switch (kind_of(path, text)) {
+            case Kind::PFile: pfile(path); break;
+            case Kind::ComponentDB: component_db(path); break;
+            case Kind::Lisp: lisp(path, text); break;
+          }
+        })) {
+      finish(path, "");
+    }
   }
 
  private:
+  void report(const InputError& e) {
+    std::cout << std::flush;  // in order with the lines before it when both go to one place
+    std::cerr << e.what() << "\n";
+    ++total_;
+    ++per_file_[e.where().file];
+  }
+
   // runs f; an InputError is reported and counted; returns whether f finished
   template <class F>
   bool step(F&& f) {
@@ -131,9 +152,25 @@ class Checker {
       f();
       return true;
     } catch (const InputError& e) {
-      std::cerr << e.what() << "\n";
-      ++problems_;
+      report(e);
       return false;
+    }
+  }
+
+  // reports what a recovering reader kept; true when there was nothing
+  bool clean(const std::vector<InputError>& found) {
+    for (const InputError& e : found) report(e);
+    return found.empty();
+  }
+
+  // the file's last line: ok with what it holds, or how many problems it has
+  void finish(const std::string& path, const std::string& what) {
+    const int n = per_file_[path];
+    if (n == 0) {
+      std::cout << path << ": ok (" << what << ")" << std::endl;
+    } else {
+      std::cout << path << ": " << n << (n == 1 ? " problem" : " problems") << (what.empty() ? "" : " (" + what + ")")
+                << std::endl;
     }
   }
 
@@ -142,39 +179,61 @@ class Checker {
     return *catalog_;
   }
 
+  // a p-file read on after syntax errors; its meaning is checked only when it parsed whole,
+  // since a malformed definition would show up again as a missing variable
+  std::optional<PFile> parsed(const std::string& path) {
+    std::vector<InputError> found;
+    PFile p = PFile::read(path, found);
+    if (!clean(found)) {
+      finish(path, "");
+      return std::nullopt;
+    }
+    return p;
+  }
+
   // p-files: a pm (it names its evaluator), an evaluator (it has #evaluator) or any other
   void pfile(const std::string& path) {
-    const PFile p = PFile::read(path);
-    const auto contexts = p.contexts();
+    const std::optional<PFile> p = parsed(path);
+    if (!p) return;
+    const auto contexts = p->contexts();
     if (std::find(contexts.begin(), contexts.end(), "evaluator") != contexts.end()) {
       evaluator(path);
       return;
     }
-    if (PFile(p).has("", "evalParamFile")) {
+    if (PFile(*p).has("", "evalParamFile")) {
       pm(path);
       return;
     }
-    std::cout << path << ": p-file with " << contexts.size() << " context" << (contexts.size() == 1 ? "" : "s");
     std::string names;
     for (const auto& c : contexts) names += " " + (c.empty() ? std::string("(global)") : "#" + c);
-    std::cout << ":" << names << "\n";
+    finish(path, "p-file with " + std::to_string(contexts.size()) + " context" + (contexts.size() == 1 ? "" : "s") +
+                     ":" + names);
   }
 
   // variables no reader asked for: warnings, and problems with --strict
   void unused(const PFile& p) {
     const int unknown = report_unused_variables(p, strict_);
-    if (strict_) problems_ += unknown;
+    if (!strict_) return;
+    total_ += unknown;
+    per_file_[p.file()] += unknown;
   }
 
   // an evaluator p-file read as d2k eval reads it: classes, required variables, the files it names
   std::optional<Task> evaluator(const std::string& path) {
     std::optional<Task> task;
-    const PFile p = PFile::read(path);
-    if (!step([&] { task = read_task(p); })) return task;
-    unused(p);
-    std::cout << path << ": evaluator p-file (" << task->eval_type << ", " << (task->dynamic ? "dynamic" : "kinematic")
-              << "): " << task->paths.size() << " paths in " << task->num_groups() << " groups, "
-              << task->payloads.size() << " payloads, " << task->task_params.size() << " task parameters\n";
+    const std::optional<PFile> p = parsed(path);
+    if (!p) return task;
+    std::vector<InputError> found;
+    if (!step([&] { task = read_task(*p, &found); }) || !clean(found)) {
+      finish(path, "");
+      return std::nullopt;
+    }
+    unused(*p);
+    std::ostringstream what;
+    what << "evaluator p-file, " << task->eval_type << ", " << (task->dynamic ? "dynamic" : "kinematic") << ": "
+         << task->paths.size() << " paths in " << task->num_groups() << " groups, " << task->payloads.size()
+         << " payloads, " << task->task_params.size() << " task parameters";
+    finish(path, what.str());
     return task;
   }
 
@@ -182,7 +241,10 @@ class Checker {
   void pm(const std::string& path) {
     const PFile p = PFile::read(path);
     std::optional<PmSettings> s;
-    if (!step([&] { s = read_pm_settings(p); })) return;
+    if (!step([&] { s = read_pm_settings(p); })) {
+      finish(path, "");
+      return;
+    }
     step([&] { make_cfg_filters(s->filters, p); });
     for (size_t i = 0; i < s->metrics.size(); ++i) step([&] { threshold(p, s->metrics[i], "metric" + std::to_string(i)); });
     unused(p);
@@ -201,8 +263,8 @@ class Checker {
       step([&] { module_db(s->module_db_filename, &*db); });
       step([&] { designs(s->kernel_filename, read_text_file(s->kernel_filename), *db); });
     }
-    std::cout << path << ": pm p-file with " << s->metrics.size() << " metrics, " << s->filters.size()
-              << " filters, popSize " << s->pop_size << "\n";
+    finish(path, "pm p-file with " + std::to_string(s->metrics.size()) + " metrics, " +
+                     std::to_string(s->filters.size()) + " filters, popSize " + std::to_string(s->pop_size));
   }
 
   // a requirement that min..max clips away can never be decided by the raw value
@@ -215,19 +277,48 @@ class Checker {
   }
 
   void component_db(const std::string& path) {
-    const ComponentDB db = read_component_db(path);
-    std::cout << path << ": componentDB with " << db.motors.size() << " rotaryActuators, " << db.gearboxes.size()
-              << " gearBoxes, " << db.materials.size() << " materials, " << db.lead_screws.size() << " leadScrews, "
-              << db.lists.size() << " component lists, " << db.contexts.size() << " contexts\n";
+    std::vector<InputError> found;
+    const ComponentDB db = read_component_db(path, found);
+    clean(found);
+    finish(path, "componentDB with " + std::to_string(db.motors.size()) + " rotaryActuators, " +
+                     std::to_string(db.gearboxes.size()) + " gearBoxes, " + std::to_string(db.materials.size()) +
+                     " materials, " + std::to_string(db.lead_screws.size()) + " leadScrews, " +
+                     std::to_string(db.lists.size()) + " component lists, " + std::to_string(db.contexts.size()) +
+                     " contexts");
   }
 
-  // a module DB: every entry built with the catalog, as the pm would insert it
+  // a module DB: every entry built with the catalog at its written values and at both ends of
+  // its parameters' ranges, since the pm may give a new copy any value in them
   void module_db(const std::string& path, const ComponentDB* db) {
-    const ModuleDB mdb = read_module_db(path);
+    std::vector<InputError> found;
+    const ModuleDB mdb = read_module_db(path, found);
+    clean(found);
     if (!db) db = &catalog();
-    int good = 0;
-    for (const Module& m : mdb.modules) good += step([&] { instantiate(alone(m), *db); });
-    std::cout << path << ": module DB with " << mdb.modules.size() << " modules, " << good << " of them build\n";
+    size_t good = 0;
+    for (const Module& m : mdb.modules) {
+      bool builds = step([&] { compiles(m, *db); });
+      for (const bool at_max : {false, true}) {
+        builds = builds && step([&] {
+                   try {
+                     compiles(at_end_of_ranges(m, at_max), *db);
+                   } catch (const InputError& e) {
+                     throw InputError(e.where(), e.message() + " (with every `var` parameter at its " +
+                                                     (at_max ? "max" : "min") + ")");
+                   }
+                 });
+      }
+      good += builds;
+    }
+    const size_t n = mdb.modules.size() + found.size();
+    finish(path, "module DB with " + std::to_string(n) + " modules; " +
+                     (good == n ? std::string("each builds at its") : std::to_string(good) + " of them build at their") +
+                     " written values and at their parameters' min and max");
+  }
+
+  // a module DB entry built alone and compiled by MuJoCo (which refuses, say, a negative mass)
+  static void compiles(const Module& m, const ComponentDB& db) {
+    const CompileResult c = compile_mjcf(to_mjcf(instantiate(alone(m), db)));
+    if (!c.model) throw InputError(m.where, "expected a module MuJoCo compiles, found that it refuses it: " + c.error);
   }
 
   // a module DB entry as a configuration: a base alone, anything else on a fixedBase
@@ -262,30 +353,60 @@ class Checker {
 
   // a configuration or a population; every design instantiated with the catalog
   void designs(const std::string& path, const std::string& text, const ComponentDB& db) {
-    // a configuration is a module list and perhaps task parameters: at most two forms
-    if (top_level_forms(text, 3) <= 2) {
-      const Configuration c = read_configuration(path);
-      const Mechanism mech = instantiate(c, db);
-      std::cout << path << ": configuration with " << summary(c) << "; instantiates to " << mech.bodies.size()
-                << " bodies, " << mech.num_dofs << " DOF, " << mech.end_effectors.size() << " end effectors, "
-                << mech.total_mass() << " kg\n";
+    std::vector<InputError> found;
+    // a configuration is a module list and perhaps task parameters and a pose: at most three forms
+    if (top_level_forms(text, 4) <= 3) {
+      const Configuration c = read_configuration(path, found);
+      if (!clean(found)) {
+        finish(path, "");
+        return;
+      }
+      std::string what = "configuration with " + summary(c);
+      step([&] {
+        const Mechanism mech = instantiate(c, db);
+        const std::vector<JointValue> pose = read_pose(path);
+        for (const JointValue& v : pose) step([&] { check_joint(mech, v); });
+        std::ostringstream s;
+        s << "; instantiates to " << mech.bodies.size() << " bodies, " << mech.num_dofs << " DOF, "
+          << mech.end_effectors.size() << " end effectors, " << mech.total_mass() << " kg";
+        if (!pose.empty()) s << "; a pose of " << pose.size() << " joints";
+        what += s.str();
+      });
+      finish(path, what);
       return;
     }
-    const std::vector<PopulationEntry> pop = read_population(path);
+    const std::vector<PopulationEntry> pop = read_population(path, found);
+    clean(found);
     size_t with_metrics = 0, good = 0;
     for (const auto& e : pop) {
       good += step([&] { instantiate(e.config, db); });
       with_metrics += !e.metrics.empty();
     }
-    std::cout << path << ": population of " << pop.size() << " configurations (" << with_metrics
-              << " with metric values), " << (good == pop.size() ? std::string("all") : std::to_string(good))
-              << " instantiate\n";
+    finish(path, "population of " + std::to_string(pop.size() + found.size()) + " configurations (" +
+                     std::to_string(with_metrics) + " with metric values), " +
+                     (good == pop.size() + found.size() ? std::string("all") : std::to_string(good)) + " instantiate");
+  }
+
+  // a joint of a saved pose is a joint of the design, within its limits
+  static void check_joint(const Mechanism& mech, const JointValue& v) {
+    const BodyJoint* joint = nullptr;
+    for (const Body& b : mech.bodies)
+      for (const BodyJoint& j : b.joints)
+        if (j.name == v.joint) joint = &j;
+    if (!joint) throw InputError(v.where, "expected a joint of the design in the pose, found " + quoted(v.joint));
+    if (joint->lower < joint->upper && (v.value < joint->lower || v.value > joint->upper)) {
+      std::ostringstream msg;
+      msg << "expected " << v.joint << " within its range " << joint->lower << ".." << joint->upper << ", found "
+          << v.value;
+      throw InputError(v.where, msg.str());
+    }
   }
 
   std::string components_;
   bool strict_;
   std::optional<ComponentDB> catalog_;
-  int problems_ = 0;
+  std::map<std::string, int> per_file_;  // problems by the file they are in
+  int total_ = 0;
 };
 
 }  // namespace

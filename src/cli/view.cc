@@ -22,6 +22,8 @@ int run_view(const Args& args) {
   const RobotInput r = load_robot(o);
   ViewerContent content;
   content.title = std::filesystem::path(o.positional[0]).filename().string();
+  content.design_text = write_configuration(r.config);
+  content.pose = read_pose(o.positional[0]);
   Trace recorded;
   if (o.values.count("--task")) {
     // the design in the task's scene (via points, obstacles), as d2k eval simulates it

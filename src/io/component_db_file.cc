@@ -96,20 +96,20 @@ struct Reference {
 
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& file) : lx_(text, file) { db_.file = file; }
+  // problems: where to keep going after a malformed item; nullptr throws the first
+  Parser(const std::string& text, const std::string& file, std::vector<InputError>* problems)
+      : lx_(text, file), problems_(problems) {
+    db_.file = file;
+  }
 
   ComponentDB run() {
-    while (lx_.peek().kind != TokenKind::End) {
-      const Token& t = lx_.peek();
-      ComponentType type = ComponentType::Material;
-      if (t.kind == TokenKind::Identifier && t.text == "context") {
-        context();
-      } else if (t.kind == TokenKind::Identifier && t.text == "componentList") {
-        list();
-      } else if (t.kind == TokenKind::Identifier && type_from_name(t.text, &type)) {
-        component(type);
-      } else {
-        lx_.fail(t, std::string("`context`, `componentList` or a component type (") + kTypeNames + ")");
+    while (true) {
+      try {
+        if (!item()) break;
+      } catch (const InputError& e) {
+        if (!problems_) throw;
+        problems_->push_back(e);
+        skip_to_next_item();
       }
     }
     check_references();
@@ -117,6 +117,41 @@ class Parser {
   }
 
  private:
+  // one context, component list or component; false at the end of the text
+  bool item() {
+    const Token& t = lx_.peek();
+    if (t.kind == TokenKind::End) return false;
+    ComponentType type = ComponentType::Material;
+    if (t.kind == TokenKind::Identifier && t.text == "context") {
+      context();
+    } else if (t.kind == TokenKind::Identifier && t.text == "componentList") {
+      list();
+    } else if (t.kind == TokenKind::Identifier && type_from_name(t.text, &type)) {
+      component(type);
+    } else {
+      lx_.fail(t, std::string("`context`, `componentList` or a component type (") + kTypeNames + ")");
+    }
+    return true;
+  }
+
+  // recovery: on at the next line that starts (in column 1) with a word an item starts with
+  void skip_to_next_item() {
+    ComponentType type = ComponentType::Material;
+    bool first = true;
+    while (true) {
+      try {
+        const Token& t = lx_.peek();
+        if (t.kind == TokenKind::End) return;
+        const bool starts_item = t.kind == TokenKind::Identifier &&
+                                 (t.text == "context" || t.text == "componentList" || type_from_name(t.text, &type));
+        if (!first && starts_item && t.where.column == 1) return;
+        first = false;
+        lx_.next();
+      } catch (const InputError&) {
+      }
+    }
+  }
+
   // context NAME { parameter K "list"; ... }
   void context() {
     lx_.next();
@@ -350,21 +385,30 @@ class Parser {
   // every member, dependency and context list names something defined, in file order
   void check_references() {
     for (const Reference& r : references_) {
-      if (r.is_list) {
-        if (db_.lists.count(r.ref.name)) continue;
-        throw InputError(r.where,
-                         "expected a component list defined in this file, found \"" + r.ref.name + "\"");
+      try {
+        check_reference(r);
+      } catch (const InputError& e) {
+        if (!problems_) throw;
+        problems_->push_back(e);
       }
-      if (db_.has(r.ref)) continue;
-      std::string found = "\"" + r.ref.name + "\"";
-      auto other = component_places_.find(r.ref.name);
-      if (other != component_places_.end()) {
-        found += std::string(" (defined at ") + other->second.second.str() + " as a " +
-                 to_string(other->second.first) + ")";
-      }
-      throw InputError(r.where, std::string("expected a ") + to_string(r.ref.type) +
-                                    " defined in this file, found " + found);
     }
+  }
+
+  void check_reference(const Reference& r) const {
+    if (r.is_list) {
+      if (db_.lists.count(r.ref.name)) return;
+      throw InputError(r.where,
+                       "expected a component list defined in this file, found \"" + r.ref.name + "\"");
+    }
+    if (db_.has(r.ref)) return;
+    std::string found = "\"" + r.ref.name + "\"";
+    auto other = component_places_.find(r.ref.name);
+    if (other != component_places_.end()) {
+      found += std::string(" (defined at ") + other->second.second.str() + " as a " +
+               to_string(other->second.first) + ")";
+    }
+    throw InputError(r.where, std::string("expected a ") + to_string(r.ref.type) +
+                                  " defined in this file, found " + found);
   }
 
   static ComponentType type_of(const Key<RotaryActuator>*) { return ComponentType::RotaryActuator; }
@@ -380,6 +424,7 @@ class Parser {
   }
 
   Lexer lx_;
+  std::vector<InputError>* problems_;
   ComponentDB db_;
   std::map<std::string, std::pair<ComponentType, SourceLocation>> component_places_;
   std::map<std::string, SourceLocation> list_places_;
@@ -395,11 +440,18 @@ ComponentDB parse_component_db(const std::string& text, const std::string& file)
                                        std::to_string(kMaxComponentDBBytes) + " bytes, found " +
                                        std::to_string(text.size()) + " bytes");
   }
-  return Parser(text, file).run();
+  return Parser(text, file, nullptr).run();
 }
 
-ComponentDB read_component_db(const std::string& path) {
-  // refuse a huge file before reading it into memory
+ComponentDB parse_component_db(const std::string& text, const std::string& file, std::vector<InputError>& problems) {
+  if (text.size() > kMaxComponentDBBytes) return parse_component_db(text, file);  // throws
+  return Parser(text, file, &problems).run();
+}
+
+namespace {
+
+// a componentDB's text, refusing a huge file before reading it into memory
+std::string component_db_text(const std::string& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxComponentDBBytes) {
@@ -407,7 +459,15 @@ ComponentDB read_component_db(const std::string& path) {
                                        std::to_string(kMaxComponentDBBytes) + " bytes, found " +
                                        std::to_string(size) + " bytes");
   }
-  return parse_component_db(read_text_file(path, kMaxComponentDBBytes), path);
+  return read_text_file(path, kMaxComponentDBBytes);
+}
+
+}  // namespace
+
+ComponentDB read_component_db(const std::string& path) { return parse_component_db(component_db_text(path), path); }
+
+ComponentDB read_component_db(const std::string& path, std::vector<InputError>& problems) {
+  return parse_component_db(component_db_text(path), path, problems);
 }
 
 std::string bundled_component_db_path() { return bundled_data_dir() + "/components/d2k.db"; }

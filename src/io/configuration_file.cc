@@ -102,10 +102,11 @@ class FormReader {
         ++nodes;
         skip_atom();
       }
-      if (nodes > kMaxFormNodes) {
-        throw InputError(where, "expected at most " + std::to_string(kMaxFormNodes) +
-                                    " atoms and lists in one top-level form, found more");
-      }
+    }
+    // thrown once the form is skipped, so that a reader going on after it starts at the next
+    if (nodes > kMaxFormNodes) {
+      throw InputError(where, "expected at most " + std::to_string(kMaxFormNodes) +
+                                  " atoms and lists in one top-level form, found more");
     }
   }
   // from a location inside a form's text to the same place in the whole text
@@ -355,11 +356,14 @@ bool is_module_list(const SExpr& e) {
          is_name(e.items[0].items[0]);
 }
 
+bool is_pose(const SExpr& e) { return e.is_list && !e.items.empty() && e.items[0].is_atom("pose"); }
+
 bool is_metrics(const SExpr& e) {
   return e.is_list && !e.items.empty() && e.items[0].is_atom("metrics");
 }
 
-Configuration module_list(const SExpr& e) {
+// problems: where to keep going after a malformed module; nullptr throws the first
+Configuration module_list(const SExpr& e, std::vector<InputError>* problems) {
   if (e.is_empty_list()) {
     fail(e, "expected at least one module in the module list, found " + describe(e));
   }
@@ -375,7 +379,17 @@ Configuration module_list(const SExpr& e) {
   }
   Configuration c;
   c.modules.reserve(e.items.size());
-  for (const SExpr& item : e.items) c.modules.push_back(module(item));
+  for (const SExpr& item : e.items) {
+    if (!problems) {
+      c.modules.push_back(module(item));
+      continue;
+    }
+    try {
+      c.modules.push_back(module(item));
+    } catch (const InputError& bad) {
+      problems->push_back(bad);  // and on to the next module
+    }
+  }
   return c;
 }
 
@@ -488,26 +502,107 @@ void put_module_list(std::string& out, const Configuration& c) {
 
 }  // namespace
 
-Configuration parse_configuration(const std::string& text, const std::string& file) {
-  FormReader reader(text, file);
-  SExpr form;
-  if (!reader.next(form)) {
-    throw InputError(reader.end(), std::string("expected a module list ") + kModuleListForm +
-                                       ", found end of file");
-  }
-  Configuration c = module_list(form);
-  if (reader.next(form)) {
-    c.task_params = task_parameters(form);
-    if (reader.next(form)) {
-      fail(form, "expected end of file after the task parameters, found " + describe(form));
+namespace {
+
+// the next form, or false at the end; with problems, a malformed form is kept there and the
+// reader goes on after it (FormReader always stops past the form it could not read)
+bool next_form(FormReader& reader, SExpr& form, std::vector<InputError>* problems) {
+  while (true) {
+    try {
+      return reader.next(form);
+    } catch (const InputError& e) {
+      if (!problems) throw;
+      problems->push_back(e);
     }
   }
-  check_graph(c);
+}
+
+// the `(pose (JOINT VALUE) ...)` form
+std::vector<JointValue> pose(const SExpr& e) {
+  std::vector<JointValue> values;
+  for (std::size_t i = 1; i < e.items.size(); ++i) {
+    const SExpr& item = e.items[i];
+    if (!item.is_list || item.items.size() != 2) {
+      fail(item, "expected a joint value `(JOINT VALUE)` in the pose, found " + describe(item));
+    }
+    JointValue v;
+    v.joint = name(item.items[0], "a joint name");
+    v.value = number(item.items[1], "joint " + v.joint, true);
+    v.where = item.where;
+    for (const JointValue& earlier : values) {
+      if (earlier.joint == v.joint) fail(item, "expected each joint once in the pose, found " + d2k::quoted(v.joint) + " again");
+    }
+    values.push_back(std::move(v));
+  }
+  return values;
+}
+
+// a configuration file's forms: module list, [task parameters], [pose]
+Configuration configuration(const std::string& text, const std::string& file, std::vector<InputError>* problems,
+                            std::vector<JointValue>* joint_values) {
+  FormReader reader(text, file);
+  const std::size_t before = problems ? problems->size() : 0;
+  SExpr form;
+  if (!next_form(reader, form, problems)) {
+    throw InputError(reader.end(), std::string("expected a module list ") + kModuleListForm + ", found end of file");
+  }
+  Configuration c = module_list(form, problems);
+  bool more = next_form(reader, form, problems);
+  const auto item = [&](auto&& read) {
+    if (!problems) return read();
+    try {
+      return read();
+    } catch (const InputError& bad) {
+      problems->push_back(bad);
+      return decltype(read())();
+    }
+  };
+  if (more && !is_pose(form)) {
+    c.task_params = item([&] { return task_parameters(form); });
+    more = next_form(reader, form, problems);
+  }
+  if (more && is_pose(form)) {
+    std::vector<JointValue> values = item([&] { return pose(form); });
+    if (joint_values) *joint_values = std::move(values);
+    more = next_form(reader, form, problems);
+  }
+  if (more) {
+    item([&] {
+      fail(form, "expected end of file after the task parameters (or the pose), found " + describe(form));
+      return 0;
+    });
+  }
+  // a graph with modules left out would report problems that are not there
+  if (!problems || problems->size() == before) check_graph(c);
   return c;
+}
+
+}  // namespace
+
+Configuration parse_configuration(const std::string& text, const std::string& file) {
+  return configuration(text, file, nullptr, nullptr);
+}
+
+Configuration parse_configuration(const std::string& text, const std::string& file, std::vector<InputError>& problems) {
+  return configuration(text, file, &problems, nullptr);
+}
+
+std::vector<JointValue> parse_pose(const std::string& text, const std::string& file) {
+  std::vector<JointValue> values;
+  configuration(text, file, nullptr, &values);
+  return values;
+}
+
+std::vector<JointValue> read_pose(const std::string& path) {
+  return parse_pose(read_limited(path, kMaxConfigurationFileBytes), path);
 }
 
 Configuration read_configuration(const std::string& path) {
   return parse_configuration(read_limited(path, kMaxConfigurationFileBytes), path);
+}
+
+Configuration read_configuration(const std::string& path, std::vector<InputError>& problems) {
+  return parse_configuration(read_limited(path, kMaxConfigurationFileBytes), path, problems);
 }
 
 std::string write_configuration(const Configuration& c) {
@@ -520,34 +615,75 @@ std::string write_configuration(const Configuration& c) {
   return out;
 }
 
-std::vector<PopulationEntry> parse_population(const std::string& text, const std::string& file) {
+namespace {
+
+// one entry from form on: module list, task parameters, [metrics]; leaves form at the next
+// entry's first form and more false at the end
+PopulationEntry entry(FormReader& reader, SExpr& form, bool& more, std::vector<InputError>* problems) {
+  PopulationEntry e;
+  const std::size_t before = problems ? problems->size() : 0;
+  e.config = module_list(form, problems);
+  if (!next_form(reader, form, problems)) throw InputError(reader.end(), std::string(kTaskParams) + "end of file");
+  e.config.task_params = task_parameters(form);
+  more = next_form(reader, form, problems);
+  if (more && is_metrics(form)) {
+    e.metrics = metrics(form);
+    more = next_form(reader, form, problems);
+  }
+  if (!problems || problems->size() == before) check_graph(e.config);
+  return e;
+}
+
+std::vector<PopulationEntry> population(const std::string& text, const std::string& file,
+                                        std::vector<InputError>* problems) {
   FormReader reader(text, file);
   std::vector<PopulationEntry> entries;
   SExpr form;
-  bool more = reader.next(form);
+  bool more = next_form(reader, form, problems);
   while (more) {
     if (entries.size() == kMaxPopulationEntries) {
       fail(form, "expected at most " + std::to_string(kMaxPopulationEntries) +
                      " entries in a population file, found more");
     }
-    PopulationEntry entry;
-    entry.config = module_list(form);
-    if (!reader.next(form))
-      throw InputError(reader.end(), std::string(kTaskParams) + "end of file");
-    entry.config.task_params = task_parameters(form);
-    more = reader.next(form);
-    if (more && is_metrics(form)) {
-      entry.metrics = metrics(form);
-      more = reader.next(form);
+    if (!problems) {
+      entries.push_back(entry(reader, form, more, nullptr));
+      continue;
     }
-    check_graph(entry.config);
-    entries.push_back(std::move(entry));
+    const std::size_t before = problems->size();
+    const SourceLocation start = form.where;
+    try {
+      PopulationEntry e = entry(reader, form, more, problems);
+      if (problems->size() == before) entries.push_back(std::move(e));
+    } catch (const InputError& bad) {
+      problems->push_back(bad);
+      // on at the next module list: the form in hand when it starts a later entry, else after it
+      const bool later = form.where.line != start.line || form.where.column != start.column;
+      if (!later || !is_module_list(form)) {
+        do more = next_form(reader, form, problems);
+        while (more && !is_module_list(form));
+      }
+    }
   }
   return entries;
 }
 
+}  // namespace
+
+std::vector<PopulationEntry> parse_population(const std::string& text, const std::string& file) {
+  return population(text, file, nullptr);
+}
+
+std::vector<PopulationEntry> parse_population(const std::string& text, const std::string& file,
+                                              std::vector<InputError>& problems) {
+  return population(text, file, &problems);
+}
+
 std::vector<PopulationEntry> read_population(const std::string& path) {
   return parse_population(read_limited(path, kMaxPopulationFileBytes), path);
+}
+
+std::vector<PopulationEntry> read_population(const std::string& path, std::vector<InputError>& problems) {
+  return parse_population(read_limited(path, kMaxPopulationFileBytes), path, problems);
 }
 
 std::string write_population(const std::vector<PopulationEntry>& entries) {

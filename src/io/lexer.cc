@@ -170,6 +170,7 @@ Token Lexer::scan() {
     t.kind = TokenKind::Symbol;
     t.text = std::string(1, c);
   } else {
+    take();  // so that a reader that goes on after the error does not meet it again
     throw InputError(t.where, "expected a name, number, string or punctuation, found character " +
                                   quoted(std::string(1, c)));
   }

@@ -125,24 +125,54 @@ std::string too_long(const std::string& what, size_t limit, size_t found) {
 // reads one p-file text into a PFile, one label or definition at a time
 class PFile::Parser {
  public:
-  Parser(const std::string& text, PFile& out) : lex_(text, out.file_), out_(out) {}
+  // problems: where to keep going after a malformed item; nullptr throws the first
+  Parser(const std::string& text, PFile& out, std::vector<InputError>* problems)
+      : lex_(text, out.file_), out_(out), problems_(problems) {}
 
   void run() {
     size_t ctx = 0;
     while (true) {
-      const Token t = lex_.next();
-      if (t.kind == TokenKind::End) return;
-      if (t.kind == TokenKind::Label) {
-        ctx = context(t);
-      } else if (t.kind == TokenKind::Identifier && is_type_keyword(t.text)) {
-        definition(t, ctx);
-      } else {
-        lex_.fail(t, "a type (`int`, `float`, `double`, `char` or `enum`) or a `#label`");
+      try {
+        if (!item(ctx)) return;
+      } catch (const InputError& e) {
+        if (!problems_) throw;
+        problems_->push_back(e);
+        skip_to_next_item();
       }
     }
   }
 
  private:
+  // one label or definition; false at the end of the text
+  bool item(size_t& ctx) {
+    const Token t = lex_.next();
+    if (t.kind == TokenKind::End) return false;
+    if (t.kind == TokenKind::Label) {
+      ctx = context(t);
+    } else if (t.kind == TokenKind::Identifier && is_type_keyword(t.text)) {
+      definition(t, ctx);
+    } else {
+      lex_.fail(t, "a type (`int`, `float`, `double`, `char` or `enum`) or a `#label`");
+    }
+    return true;
+  }
+
+  // recovery: past the next `;`, or up to the next `#label` or type word that starts a line
+  // (a definition missing its `;`); bad characters on the way are part of the item reported
+  void skip_to_next_item() {
+    while (true) {
+      try {
+        const Token& t = lex_.peek();
+        if (t.kind == TokenKind::End || t.kind == TokenKind::Label) return;
+        if (t.kind == TokenKind::Identifier && is_type_keyword(t.text) && t.where.column == 1) return;
+        const bool semicolon = t.kind == TokenKind::Symbol && t.text == ";";
+        lex_.next();
+        if (semicolon) return;
+      } catch (const InputError&) {
+      }
+    }
+  }
+
   // int, float, double, char (char arrays are told apart later) and enum
   static bool is_type_keyword(const std::string& word) {
     return word == "int" || word == "float" || word == "double" || word == "char" || word == "enum";
@@ -164,7 +194,7 @@ class PFile::Parser {
     auto it = out_.context_index_.find(label.text);
     if (it != out_.context_index_.end()) return it->second;
     count_entry(label);
-    out_.contexts_.push_back({label.text, {}});
+    out_.contexts_.push_back({label.text, label.where.line, label.where.column, {}});
     out_.context_index_.emplace(label.text, out_.contexts_.size() - 1);
     return out_.contexts_.size() - 1;
   }
@@ -305,9 +335,12 @@ class PFile::Parser {
 
   Lexer lex_;
   PFile& out_;
+  std::vector<InputError>* problems_;
 };
 
-PFile PFile::read(const std::string& path) {
+// a p-file's text: refuses folders, devices, FIFOs and files over kMaxPFileBytes, naming the
+// OS's reason when it cannot be read
+std::string PFile::read_text(const std::string& path) {
   const std::string too_big = "expected a file of at most " + std::to_string(kMaxPFileBytes) +
                               " bytes (64 MiB), found a larger one";
   std::error_code ec;
@@ -318,21 +351,31 @@ PFile PFile::read(const std::string& path) {
       !ec) {
     throw InputError({path, 0, 0}, too_big);
   }
-  // refuses devices and FIFOs, names the OS's reason, stops at the limit
-  const std::string text = read_text_file(path, kMaxPFileBytes);
-  return parse(text, path);
+  return read_text_file(path, kMaxPFileBytes);
 }
 
-PFile PFile::parse(const std::string& text, const std::string& file) {
+PFile PFile::read(const std::string& path) { return parse_text(read_text(path), path, nullptr); }
+
+PFile PFile::read(const std::string& path, std::vector<InputError>& problems) {
+  return parse_text(read_text(path), path, &problems);
+}
+
+PFile PFile::parse(const std::string& text, const std::string& file) { return parse_text(text, file, nullptr); }
+
+PFile PFile::parse(const std::string& text, const std::string& file, std::vector<InputError>& problems) {
+  return parse_text(text, file, &problems);
+}
+
+PFile PFile::parse_text(const std::string& text, const std::string& file, std::vector<InputError>* problems) {
   PFile out;
   out.file_ = file;
   if (text.size() > kMaxPFileBytes) {
     throw InputError({file, 0, 0}, "expected a file of at most " + std::to_string(kMaxPFileBytes) +
                                        " bytes (64 MiB), found a larger one");
   }
-  out.contexts_.push_back({"", {}});
+  out.contexts_.push_back({"", 1, 1, {}});
   out.context_index_.emplace("", 0);
-  Parser(text, out).run();
+  Parser(text, out, problems).run();
   return out;
 }
 
@@ -373,8 +416,17 @@ bool PFile::has(const std::string& ctx, const std::string& name) const {
   return find(ctx, name) != nullptr || find_override(ctx, name) != nullptr;
 }
 
+SourceLocation PFile::context_location(const std::string& ctx) const {
+  auto c = context_index_.find(ctx);
+  if (c == context_index_.end()) return {file_, 0, 0};
+  return at(contexts_[c->second].line, contexts_[c->second].column);
+}
+
+// at the context that lacks it (1:1 for the global one), or the file when the context is absent
 void PFile::missing(const std::string& ctx, const std::string& declaration) const {
-  throw InputError({file_, 0, 0}, "missing required variable " + d2k::quoted(declaration) + " " + in_context(ctx));
+  const SourceLocation where = context_location(ctx);
+  throw InputError(where, "missing required variable " + d2k::quoted(declaration) + " " + in_context(ctx) +
+                              (where.line == 0 ? " (the file has no #" + ctx + ")" : ""));
 }
 
 void PFile::wrong_type(const Variable& v, const std::string& expected) const {

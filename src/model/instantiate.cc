@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "d2k/model/component_selection.h"
 #include "d2k/model/module_type.h"
@@ -88,6 +89,13 @@ class Builder {
       if (!type.params[k].selection && !std::isfinite(in.values[k])) {
         throw InputError(m.where, "expected a finite value for parameter " + type.params[k].name + ", found " +
                                       std::to_string(in.values[k]));
+      }
+      // every parameter in metres is a size: a negative one builds a mechanism of negative volume
+      if (type.params[k].unit == "m" && in.values[k] < 0) {
+        std::ostringstream found;
+        found << in.values[k];
+        throw InputError(m.where, "expected a size of at least 0 m for parameter " + type.params[k].name +
+                                      " of " + m.type + ", found " + found.str());
       }
     }
     ModuleGeometry g = type.build(in);

@@ -44,6 +44,12 @@ double positive(const PFile& p, const std::string& ctx, const std::string& name)
 // stuck window) and a long (the timeout), and no evaluation could finish more anyway
 constexpr double kMaxSimSteps = 1e9;
 
+// where a variable's value is, or its context when it takes its default
+SourceLocation at_value(const PFile& p, const std::string& ctx, const std::string& name) {
+  const SourceLocation v = p.value_location(ctx, name);
+  return v.line > 0 ? v : p.context_location(ctx);
+}
+
 // a duration that is at most kMaxSimSteps steps of dt
 void check_steps(const PFile& p, const std::string& ctx, const std::string& name, double duration, double dt) {
   if (duration / dt > kMaxSimSteps) {
@@ -55,6 +61,7 @@ void check_steps(const PFile& p, const std::string& ctx, const std::string& name
 
 void read_path(const PFile& p, const std::string& ctx, bool relative, Task& t) {
   TaskPath path;
+  path.context = ctx;
   path.label = p.get_string(ctx, "label", ctx);
   path.path_num = p.get_int(ctx, "pathNum", 0);
   path.end_point = p.get_int(ctx, "endPtNum", 0);
@@ -236,9 +243,24 @@ const TaskPayload* Task::payload(const std::string& label) const {
   return nullptr;
 }
 
-Task read_task(const PFile& p) {
-  Task t;
-  t.file = p.file();
+namespace {
+
+// runs f; with problems, an InputError is kept there and reading goes on with the next step
+template <class F>
+void guarded(std::vector<InputError>* problems, F&& f) {
+  if (!problems) {
+    f();
+    return;
+  }
+  try {
+    f();
+  } catch (const InputError& e) {
+    problems->push_back(e);
+  }
+}
+
+// evalType and #evaluator; returns numComponents
+int read_evaluator(const PFile& p, Task& t) {
   t.eval_type = p.get_string("", "evalType");
   if (t.eval_type != "pathEvaluator") {
     fail_at(p, "", "evalType", "expected evalType \"pathEvaluator\" (the evaluator d2k provides), found " +
@@ -258,7 +280,11 @@ Task read_task(const PFile& p) {
     t.task_params.push_back({p.get_string(ev, "taskParamVariableName" + std::to_string(i)),
                              p.get_string(ev, "taskParamComponentLabel" + std::to_string(i), "")});
   }
+  return n;
+}
 
+// #pathEvaluator
+void read_path_evaluator(const PFile& p, Task& t) {
   const std::string pe = "pathEvaluator";
   t.dynamic = p.get_flag(pe, "useDynamicSimulation", false);
   if (!p.has(pe, "useDynamicSimulation")) p.get_int(pe, "useDynamicSimulation");
@@ -279,56 +305,92 @@ Task read_task(const PFile& p) {
   } else {
     t.origin.linear() = p.get_quaternion(pe, "originOrientation", Eigen::Quaterniond::Identity()).toRotationMatrix();
   }
+}
 
+// every path's group, end point and payloads exist
+void check_path(const PFile& p, const Task& t, const TaskPath& path) {
+  if (path.path_num >= t.num_base_poses) {
+    throw InputError(at_value(p, path.context, "pathNum"), "expected pathNum below numBasePoses (" +
+                                                                      std::to_string(t.num_base_poses) + "), found " +
+                                                                      std::to_string(path.path_num));
+  }
+  if (path.end_point >= t.num_end_points) {
+    throw InputError(at_value(p, path.context, "endPtNum"),
+                     "expected endPtNum below numEndPoints for path " + d2k::quoted(path.label));
+  }
+  for (const std::string* label : {&path.payload, &path.relative_to}) {
+    if (!label->empty() && !t.payload(*label)) {
+      const char* var = label == &path.payload ? "payloadLabel" : "relativePayloadLabel";
+      throw InputError(at_value(p, path.context, var), "expected a payload labelled " + d2k::quoted(*label) +
+                                                           " for path " + d2k::quoted(path.label) + ", found none");
+    }
+  }
+}
+
+// task parameter i names a variable its component can take
+void check_task_param(const PFile& p, const Task& t, size_t i) {
+  const std::string ev = "evaluator";
+  const TaskParamBinding& b = t.task_params[i];
+  std::string cls = "pathEvaluator";
+  if (!b.component.empty()) {
+    cls.clear();
+    for (const auto& path : t.paths)
+      if (path.label == b.component) cls = "path";
+    if (t.payload(b.component)) cls = "payload";
+    if (is_sri_label(t, b.component)) cls = "sriController";
+    if (cls.empty()) {
+      const bool detector = t.collisions.enabled && b.component == t.collisions.label;
+      fail_at(p, ev, "taskParamComponentLabel" + std::to_string(i),
+              detector ? "expected the label of a component that takes task parameters (the collisionDetector " +
+                             d2k::quoted(b.component) + " takes none)"
+                       : "expected the label of a path, payload or sriController" +
+                             (t.sri_label.empty() ? std::string() : " (" + d2k::quoted(t.sri_label) + ")") +
+                             ", found " + d2k::quoted(b.component));
+    }
+  }
+  const auto& vars = settable().at(cls);
+  if (std::find(vars.begin(), vars.end(), b.variable) == vars.end()) {
+    fail_at(p, ev, "taskParamVariableName" + std::to_string(i),
+            "expected a task parameter variable of " + cls + " (" + task_param_variables() + "), found " +
+                d2k::quoted(b.variable));
+  }
+}
+
+}  // namespace
+
+Task read_task(const PFile& p, std::vector<InputError>* problems) {
+  Task t;
+  t.file = p.file();
+  const int n = read_evaluator(p, t);  // nothing else reads without it
+  bool counts = false;  // numEndPoints and numBasePoses read, so paths can be checked against them
+  guarded(problems, [&] {
+    read_path_evaluator(p, t);
+    counts = true;
+  });
   bool have_solver = false, have_controller = false;
-  for (int i = 0; i < n; ++i) read_component(p, i, t, have_solver, have_controller);
-  if (!have_controller) throw InputError({p.file(), 0, 0}, "expected an sriController evComponent, found none");
-  if (!have_solver) throw InputError({p.file(), 0, 0}, "expected a DEsolver evComponent (kinematicSolver or dynamicSolver), found none");
-  if (t.paths.empty()) throw InputError({p.file(), 0, 0}, "expected at least one path evComponent, found none");
-  if (t.num_groups() > t.num_base_poses) {
-    throw InputError({p.file(), 0, 0}, "expected pathNum below numBasePoses (" + std::to_string(t.num_base_poses) +
-                                           "), found a path in group " + std::to_string(t.num_groups() - 1));
-  }
+  const std::size_t before = problems ? problems->size() : 0;
+  for (int i = 0; i < n; ++i) guarded(problems, [&] { read_component(p, i, t, have_solver, have_controller); });
+  // a component that failed to read would show up again as one the list lacks
+  if (problems && problems->size() > before) return t;
+  // a component the list lacks is reported at the count of the list
+  const SourceLocation list = p.value_location("evaluator", "numComponents");
+  guarded(problems, [&] {
+    if (!have_controller) throw InputError(list, "expected an sriController evComponent, found none");
+  });
+  guarded(problems, [&] {
+    if (!have_solver) throw InputError(list, "expected a DEsolver evComponent (kinematicSolver or dynamicSolver), found none");
+  });
+  guarded(problems, [&] {
+    if (t.paths.empty()) throw InputError(list, "expected at least one path evComponent, found none");
+  });
   for (const auto& path : t.paths) {
-    if (path.end_point >= t.num_end_points) {
-      throw InputError({p.file(), 0, 0}, "expected endPtNum below numEndPoints for path " + d2k::quoted(path.label));
-    }
-    for (const std::string* label : {&path.payload, &path.relative_to}) {
-      if (!label->empty() && !t.payload(*label)) {
-        throw InputError({p.file(), 0, 0}, "expected a payload labelled " + d2k::quoted(*label) + " for path " +
-                                               d2k::quoted(path.label) + ", found none");
-      }
-    }
+    if (counts) guarded(problems, [&] { check_path(p, t, path); });
   }
-  // every task parameter must name a variable its component can take
-  for (size_t i = 0; i < t.task_params.size(); ++i) {
-    const TaskParamBinding& b = t.task_params[i];
-    std::string cls = "pathEvaluator";
-    if (!b.component.empty()) {
-      cls.clear();
-      for (const auto& path : t.paths)
-        if (path.label == b.component) cls = "path";
-      if (t.payload(b.component)) cls = "payload";
-      if (is_sri_label(t, b.component)) cls = "sriController";
-      if (cls.empty()) {
-        const bool detector = t.collisions.enabled && b.component == t.collisions.label;
-        fail_at(p, ev, "taskParamComponentLabel" + std::to_string(i),
-                detector ? "expected the label of a component that takes task parameters (the collisionDetector " +
-                               d2k::quoted(b.component) + " takes none)"
-                         : "expected the label of a path, payload or sriController" +
-                               (t.sri_label.empty() ? std::string() : " (" + d2k::quoted(t.sri_label) + ")") +
-                               ", found " + d2k::quoted(b.component));
-      }
-    }
-    const auto& vars = settable().at(cls);
-    if (std::find(vars.begin(), vars.end(), b.variable) == vars.end()) {
-      fail_at(p, ev, "taskParamVariableName" + std::to_string(i),
-              "expected a task parameter variable of " + cls + " (" + task_param_variables() + "), found " +
-                  d2k::quoted(b.variable));
-    }
-  }
+  for (size_t i = 0; i < t.task_params.size(); ++i) guarded(problems, [&] { check_task_param(p, t, i); });
   return t;
 }
+
+Task read_task(const PFile& p) { return read_task(p, nullptr); }
 
 Task read_task(const std::string& path) { return read_task(PFile::read(path)); }
 

@@ -117,7 +117,7 @@ double read_scale(const PFile& p, const std::string& ctx, double min, double max
   const bool has_scale = p.has(ctx, "scale");
   if (has_afdi && has_scale) bad_value(p, ctx, "scale", "expected either `afdi` or `scale` in #" + ctx + ", found both");
   if (!has_afdi && !has_scale) {
-    throw InputError({p.file(), 0, 0},
+    throw InputError(p.context_location(ctx),
                      "missing required variable `double afdi` (or `double scale`) " + settings_text::in_context(ctx));
   }
   const std::string given = has_afdi ? "afdi" : "scale";

@@ -79,9 +79,27 @@ Module entry_module(const std::string& text, const std::vector<std::size_t>& sta
   return m;
 }
 
-}  // namespace
+// one entry, checked as the pm would insert it
+Module db_entry(const std::string& text, const std::vector<std::size_t>& starts, const SExpr& entry,
+                const std::string& file) {
+  if (!entry.is_list) fail(entry.where, std::string("expected a module ") + kEntryForm + ", found " + describe(entry));
+  const std::size_t n = entry.items.size();
+  if (n != 3 && n != 4) {
+    fail(entry.where, std::string("expected 3 or 4 items in a module ") + kEntryForm + ", found " +
+                          std::to_string(n));
+  }
+  // entries stand alone: the pm wires them in itself
+  const SExpr& attachments = entry.items[n - 1];
+  if (!attachments.is_empty_list()) {
+    fail(attachments.where, "expected `nil` attachments in a module database entry, found " +
+                                describe(attachments));
+  }
+  Module m = entry_module(text, starts, entry, file);
+  module_type_of(m);  // known type, declared parameter count
+  return m;
+}
 
-ModuleDB parse_module_db(const std::string& text, const std::string& file) {
+ModuleDB module_db(const std::string& text, const std::string& file, std::vector<InputError>* problems) {
   if (text.size() > kMaxModuleDBFileBytes) {
     fail({file, 0, 0}, "expected a module database of at most " +
                            std::to_string(kMaxModuleDBFileBytes) + " bytes, found " +
@@ -113,33 +131,41 @@ ModuleDB parse_module_db(const std::string& text, const std::string& file) {
   ModuleDB db;
   db.modules.reserve(list.items.size());
   for (const SExpr& entry : list.items) {
-    if (!entry.is_list) fail(entry.where, std::string("expected a module ") + kEntryForm + ", found " + describe(entry));
-    const std::size_t n = entry.items.size();
-    if (n != 3 && n != 4) {
-      fail(entry.where, std::string("expected 3 or 4 items in a module ") + kEntryForm + ", found " +
-                            std::to_string(n));
+    if (!problems) {
+      db.modules.push_back(db_entry(text, starts, entry, file));
+      continue;
     }
-    // entries stand alone: the pm wires them in itself
-    const SExpr& attachments = entry.items[n - 1];
-    if (!attachments.is_empty_list()) {
-      fail(attachments.where, "expected `nil` attachments in a module database entry, found " +
-                                  describe(attachments));
+    try {
+      db.modules.push_back(db_entry(text, starts, entry, file));
+    } catch (const InputError& bad) {
+      problems->push_back(bad);  // and on to the next entry
     }
-    Module m = entry_module(text, starts, entry, file);
-    module_type_of(m);  // known type, declared parameter count
-    db.modules.push_back(std::move(m));
   }
   return db;
 }
 
-ModuleDB read_module_db(const std::string& path) {
+std::string read_module_db_text(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxModuleDBFileBytes) {
     fail({path, 0, 0}, "expected a file of at most " + std::to_string(kMaxModuleDBFileBytes) +
                            " bytes, found " + std::to_string(size) + " bytes");
   }
-  return parse_module_db(read_text_file(path, kMaxModuleDBFileBytes), path);
+  return read_text_file(path, kMaxModuleDBFileBytes);
+}
+
+}  // namespace
+
+ModuleDB parse_module_db(const std::string& text, const std::string& file) { return module_db(text, file, nullptr); }
+
+ModuleDB parse_module_db(const std::string& text, const std::string& file, std::vector<InputError>& problems) {
+  return module_db(text, file, &problems);
+}
+
+ModuleDB read_module_db(const std::string& path) { return parse_module_db(read_module_db_text(path), path); }
+
+ModuleDB read_module_db(const std::string& path, std::vector<InputError>& problems) {
+  return parse_module_db(read_module_db_text(path), path, problems);
 }
 
 }  // namespace d2k

@@ -122,7 +122,7 @@ void read_general(const PFile& p, PmSettings& s) {
     bad_value(p, kGlobal, "embryoFilename", "expected `kernelFilename` or `embryoFilename`, found both");
   }
   if (!kernel && !embryo) {
-    throw InputError({p.file(), 0, 0},
+    throw InputError(p.context_location(kGlobal),
                      "missing required variable `char kernelFilename[]` (or `char embryoFilename[]`) in the global "
                      "context");
   }

@@ -25,8 +25,8 @@ inline std::string in_context(const std::string& ctx) {
 // a conditional-required variable that is absent: the file, and why it is required
 [[noreturn]] inline void missing(const PFile& p, const std::string& ctx, const std::string& declaration,
                                  const std::string& because) {
-  throw InputError({p.file(), 0, 0}, "missing required variable " + quoted(declaration) + " " + in_context(ctx) +
-                                         " (" + because + ")");
+  throw InputError(p.context_location(ctx), "missing required variable " + quoted(declaration) + " " +
+                                                  in_context(ctx) + " (" + because + ")");
 }
 
 // an unusable value: at the value

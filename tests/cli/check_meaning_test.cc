@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "d2k/io/input_error.h"
 #include "support/test_support.h"
@@ -36,6 +38,16 @@ std::string write(const std::string& name, const std::string& text) {
   return file.string();
 }
 
+// every line of out about file, in order (problems on stderr, the closing line on stdout)
+std::vector<std::string> lines_about(const std::string& out, const std::string& file) {
+  std::vector<std::string> lines;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(file + ":", 0) == 0) lines.push_back(line.substr(file.size()));
+  }
+  return lines;
+}
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -46,15 +58,17 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 TEST(CheckMeaning, TheBundledTasksCheckWhole) {
   CommandResult r = d2k_command("check " + src + "/tasks/arm_path/moduleDB.l");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(has(r.out, "moduleDB.l: module DB with 4 modules, 4 of them build\n")) << r.out;
+  EXPECT_TRUE(has(r.out, "moduleDB.l: ok (module DB with 4 modules; each builds at its written values and at their "
+                         "parameters' min and max)\n"))
+      << r.out;
   r = d2k_command("check " + src + "/tasks/arm_path/pm.p " + src + "/tasks/payload_lift/pm.p");
   EXPECT_EQ(r.status, 0) << r.out;
   // each pm, its evaluator, module DB and kernel
-  EXPECT_EQ(count(r.out, ": pm p-file with "), 2u) << r.out;
-  EXPECT_TRUE(has(r.out, "arm_path/eval.p: evaluator p-file (pathEvaluator, kinematic): 1 paths in 1 groups")) << r.out;
-  EXPECT_TRUE(has(r.out, "payload_lift/eval.p: evaluator p-file (pathEvaluator, dynamic)")) << r.out;
-  EXPECT_EQ(count(r.out, ": module DB with "), 2u) << r.out;
-  EXPECT_TRUE(has(r.out, "arm_path/kernel.l: configuration with ")) << r.out;
+  EXPECT_EQ(count(r.out, ": ok (pm p-file with "), 2u) << r.out;
+  EXPECT_TRUE(has(r.out, "arm_path/eval.p: ok (evaluator p-file, pathEvaluator, kinematic: 1 paths in 1 groups")) << r.out;
+  EXPECT_TRUE(has(r.out, "payload_lift/eval.p: ok (evaluator p-file, pathEvaluator, dynamic")) << r.out;
+  EXPECT_EQ(count(r.out, ": ok (module DB with "), 2u) << r.out;
+  EXPECT_TRUE(has(r.out, "arm_path/kernel.l: ok (configuration with ")) << r.out;
 }
 
 // a module DB whose second and third entries name contexts the catalog lacks; the first and
@@ -71,7 +85,7 @@ TEST(CheckMeaning, EveryModuleDBEntryIsBuiltWithTheCatalog) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, db + ":3:2: expected a component context defined in ")) << r.out;
   EXPECT_TRUE(has(r.out, db + ":4:2: expected a component context defined in ")) << r.out;
-  EXPECT_TRUE(has(r.out, db + ": module DB with 4 modules, 2 of them build\n")) << r.out;
+  EXPECT_TRUE(has(r.out, db + ": 2 problems (module DB with 4 modules; 2 of them build")) << r.out;
 }
 
 // a pm p-file with a threshold its metric's range clips away, naming an evaluator with an
@@ -95,10 +109,10 @@ TEST(CheckMeaning, APmFileAndTheFilesItNamesReportEveryProblem) {
   EXPECT_TRUE(has(r.out, "found `sriControler` (did you mean `sriController`?)")) << r.out;
   EXPECT_TRUE(has(r.out, mdb + ":1:")) << r.out;
   // and it went on to the kernel
-  EXPECT_TRUE(has(r.out, "kernel.l: configuration with ")) << r.out;
+  EXPECT_TRUE(has(r.out, "kernel.l: ok (configuration with ")) << r.out;
   // the pm's problem names line and column; besides it there is only its summary line
   EXPECT_EQ(count(r.out, file + ":"), 2u) << r.out;
-  EXPECT_TRUE(has(r.out, file + ": pm p-file with 3 metrics, 2 filters, popSize 16\n")) << r.out;
+  EXPECT_TRUE(has(r.out, file + ": 1 problem (pm p-file with 3 metrics, 2 filters, popSize 16)\n")) << r.out;
 }
 
 TEST(CheckMeaning, ItGoesOnToTheNextFileAndStrictRefusesUnknownVariables) {
@@ -106,7 +120,7 @@ TEST(CheckMeaning, ItGoesOnToTheNextFileAndStrictRefusesUnknownVariables) {
   CommandResult r = d2k_command("check " + bad + " " + src + "/tasks/arm_path/robot.l");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, bad + ":1:2: expected a module type")) << r.out;
-  EXPECT_TRUE(has(r.out, "robot.l: configuration with 10 modules")) << r.out;
+  EXPECT_TRUE(has(r.out, "robot.l: ok (configuration with 10 modules")) << r.out;
   fs::copy_file(src + "/tasks/arm_path/path.txt", scratch() / "path.txt", fs::copy_options::overwrite_existing);
   const std::string typo = write(
       "typo_eval.p", replaced(d2k::read_text_file(src + "/tasks/arm_path/eval.p"), "double maxRealtime", "double maxRealtme"));
@@ -116,6 +130,151 @@ TEST(CheckMeaning, ItGoesOnToTheNextFileAndStrictRefusesUnknownVariables) {
   r = d2k_command("check --strict " + typo);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(has(r.out, typo + ":8:8: error: variable `maxRealtme`")) << r.out;
+}
+
+// an entry is built at the ends of its ranges too: a length whose min is negative fails there
+// alone; malformed entries are reported and the next entries still read
+TEST(CheckMeaning, ModuleDBEntriesAreBuiltOverTheirWholeRanges) {
+  const std::string db = write("range_moduleDB.l",
+                               "(\n"
+                               " (hollowTube materialList1 ((var 0 3 2 0) (var -0.1 0.6 4 5) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) nil)\n"
+                               " (hollowTube materialList1 ((var 0 3 2 0) (var 0.1 0.6 4 5) (var 0.04 0.07 2 1)) nil)\n"
+                               " (noSuchModule nil nil)\n"
+                               " (simpleTool ((var 0.05 0.2 2 0)) ((0 1 0 const inherit 0)))\n"
+                               " (simpleTool ((var 0.05 0.2 2 0)) nil)\n"
+                               ")\n");
+  const CommandResult r = d2k_command("check " + db);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":3:2: expected 4 parameters for hollowTube, found 3",
+      ":4:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
+      "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
+      "palletFork), found `noSuchModule`",
+      ":5:36: expected `nil` attachments in a module database entry, found list",
+      ":2:2: expected a size of at least 0 m for parameter length of hollowTube, found -0.1 (with every `var` "
+      "parameter at its min)",
+      ": 4 problems (module DB with 5 modules; 1 of them build at their written values and at their parameters' min "
+      "and max)",
+  };
+  EXPECT_EQ(lines_about(r.out, db), expected) << r.out;
+}
+
+// a p-file goes on after each malformed definition: at the next `;`, `#label` or a type word
+// that starts a line
+TEST(CheckMeaning, APFileReportsEverySyntaxError) {
+  const std::string file = write("syntax.p",
+                                 "int popSize = 10\n"
+                                 "int a = 3;\n"
+                                 "double b = 1.2.3;\n"
+                                 "#ctx\n"
+                                 "char c[] = \"x\";\n"
+                                 "int d = @;\n"
+                                 "int e = 4;\n"
+                                 "float = 2;\n");
+  const CommandResult r = d2k_command("check " + file);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":2:1: expected `;` after the value of `popSize`, found identifier `int`",
+      ":3:12: expected a number for double `b`, found malformed number `1.2.3`",
+      ":6:9: expected a name, number, string or punctuation, found character `@`",
+      ":8:7: expected a variable name after `float`, found `=`",
+      ": 4 problems",
+  };
+  EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+}
+
+// every evComponent is read on its own: a missing variable is reported at the context that
+// lacks it, an unknown class at its value, and both are reported
+TEST(CheckMeaning, AnEvaluatorReportsEveryComponentsProblemWhereItIs) {
+  fs::copy_file(src + "/tasks/arm_path/path.txt", scratch() / "path.txt", fs::copy_options::overwrite_existing);
+  std::string text = d2k::read_text_file(src + "/tasks/arm_path/eval.p");
+  text = replaced(text, "double vel = 0.4;           // m/s\n", "");
+  text = replaced(text, "char class[] = \"collisionDetector\";", "char class[] = \"colisionDetector\";");
+  const std::string file = write("components_eval.p", text);
+  const CommandResult r = d2k_command("check " + file);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":34:1: missing required variable `double vel` in context #evComponent2",
+      ":50:16: expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
+      "pidController, rungeKutta4, DEsolver), found `colisionDetector` (did you mean `collisionDetector`?)",
+      ": 2 problems",
+  };
+  EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+}
+
+// configurations go on at the next module, populations at the next entry, componentDBs at
+// the next item; the pose of a configuration names joints of the design within their limits
+TEST(CheckMeaning, DesignsAndCatalogsReportEveryProblem) {
+  const std::string tube = "(hollowTube materialList1 ((var 0 3 2 0) (var 0.1 0.6 4 5) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) ";
+  const std::string config = write("two_bad.l",
+                                   "((fixedBase nil ((0 1 0 const inherit 0)))\n"
+                                   " " + tube + "((1 2 0 const inherit 0)))\n"
+                                   " (hollowTube materialList1 ((var 0 3 2 x)) nil)\n"
+                                   " (simpleTool ((var 0.05 0.2 2 0)) nil))\n"
+                                   "((var 1 0 1 0))\n");
+  CommandResult r = d2k_command("check " + config);
+  EXPECT_EQ(r.status, 2) << r.out;
+  std::vector<std::string> expected = {
+      ":3:41: expected an integer for ival, found atom `x`",
+      ":5:9: expected max >= 1 (the min), found 0",
+      ": 2 problems",
+  };
+  EXPECT_EQ(lines_about(r.out, config), expected) << r.out;
+
+  const std::string base = "((fixedBase nil ((0 1 0 const inherit 0)))\n";
+  const std::string pop = write("pop.l", base + " (simpleTool nil nil))\nnil\n" +              // 1: no length
+                                              base + " (simpleTol ((var 0.05 0.2 2 0)) nil))\nnil\n(metrics 1)\n" +  // 4
+                                              base + " (simpleTool ((var 0.05 0.2 2 0)) nil))\n((var 1 0 1 0))\n" +  // 8
+                                              base + " (simpleTool ((var 0.05 0.2 2 0)) nil))\nnil\n");
+  r = d2k_command("check " + pop);
+  EXPECT_EQ(r.status, 2) << r.out;
+  expected = {
+      ":9:9: expected max >= 1 (the min), found 0",
+      ":2:2: expected 1 parameters for simpleTool, found 0",
+      ":5:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
+      "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
+      "palletFork), found `simpleTol`",
+      ": 3 problems (population of 4 configurations (1 with metric values), 1 instantiate)",
+  };
+  EXPECT_EQ(lines_about(r.out, pop), expected) << r.out;
+
+  const std::string motor = "l = 0.0316; d = 0.013; m = 0.021; st = 0.0097; ct = 0.0019; nls = 11100; ri = 5.2e-08; "
+                            "sc = 0.96; R = 12.5; kt = 0.0101; ks = 945; stg = 1.145e+06;";
+  const std::string db = write("catalog.db", "rotaryActuator \"m1\" { " + motor + " }\n"
+                                             "rotaryActuator \"m2\" {\n  l = 0.0316; d = ; m = 0.021;\n}\n"
+                                             "material \"al\" { rho = 2700; E = 68.9e9; G = 26.0e9; bogus = 1; }\n"
+                                             "material \"steel\" { rho = 7850; E = 205e9; G = 80.0e9; }\n"
+                                             "componentList \"motors\" {\n  rotaryActuator \"m1\";\n"
+                                             "  rotaryActuator \"m9\";\n}\n");
+  r = d2k_command("check " + db);
+  EXPECT_EQ(r.status, 2) << r.out;
+  expected = {
+      ":3:19: expected a number for `d` (diameter, m), found `;`",
+      ":5:53: expected a material key (rho, E, G) or `}`, found identifier `bogus`",
+      ":9:18: expected a rotaryActuator defined in this file, found \"m9\"",
+      ": 3 problems (componentDB with 1 rotaryActuators, 0 gearBoxes, 1 materials, 0 leadScrews, 1 component lists, "
+      "0 contexts)",
+  };
+  EXPECT_EQ(lines_about(r.out, db), expected) << r.out;
+}
+
+TEST(CheckMeaning, APoseNamesJointsOfTheDesignWithinTheirLimits) {
+  const std::string robot = d2k::read_text_file(src + "/tasks/arm_path/robot.l");
+  const std::string good = write("posed.l", robot + "(pose (m1_inlineRevolute_q 0.5) (m4_offsetElbow_q -0.25))\n");
+  CommandResult r = d2k_command("check " + good);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r.out, "; a pose of 2 joints)\n")) << r.out;
+  const std::string bad = write("bad_pose.l", robot + "(pose (m1_inlineRevolute_qq 0.5) (m2_offsetElbow_q 3.5))\n");
+  r = d2k_command("check " + bad);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":42:7: expected a joint of the design in the pose, found `m1_inlineRevolute_qq`",
+      ":42:33: expected m2_offsetElbow_q within its range -2.96706..2.96706, found 3.5",
+      ": 2 problems (configuration with 10 modules (fixedBase, 2 x hollowTube, 3 x inlineRevolute, 3 x offsetElbow, "
+      "simpleTool), 6 DOF in the graph, 0 task parameters; instantiates to 7 bodies, 6 DOF, 1 end effectors, 24.3357 kg; "
+      "a pose of 2 joints)",
+  };
+  EXPECT_EQ(lines_about(r.out, bad), expected) << r.out;
 }
 
 }  // namespace

@@ -48,10 +48,10 @@ TEST(Cli, CheckSaysWhatEachFileHolds) {
   CommandResult r = d2k_command("check " + src + "/tests/data/pfile/disp.p " + src + "/components/d2k.db " + src +
                                 "/tests/data/config/palletFork.l " + src + "/tasks/arm_path/robot.l");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("disp.p: p-file with 2 contexts: (global) #synIvDisplay"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("d2k.db: componentDB with 11 rotaryActuators"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("palletFork.l: configuration with 1 modules (palletFork)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("robot.l: configuration with 10 modules"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("disp.p: ok (p-file with 2 contexts: (global) #synIvDisplay"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("d2k.db: ok (componentDB with 11 rotaryActuators"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("palletFork.l: ok (configuration with 1 modules (palletFork)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robot.l: ok (configuration with 10 modules"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("6 DOF, 1 end effectors"), std::string::npos) << r.out;
 }
 

@@ -15,6 +15,7 @@ for need in /usr/bin/chromium "$src/tools/js/node_modules/playwright-core" "$src
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+export D2K_BINARY=$d2k  # browser_test.mjs reads a pose the viewer saves back with d2k check and d2k view
 
 "$d2k" synth "$src/tests/data/synth_run/pm.p" --out "$work/run" --seed 7 --threads 2 --quiet >/dev/null
 "$d2k" report "$work/run" -o "$work/run/report.html"

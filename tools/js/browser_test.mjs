@@ -1,14 +1,18 @@
 // Opens a d2k report and a d2k view folder in headless Chromium (Debian's /usr/bin/chromium,
 // driven by playwright-core) from a local http server on 127.0.0.1, and checks what a person
 // would see: the plots and renders drawn, the links working, the 3D scene drawn, the robot
-// moving with the time slider and with play. Saves screenshots to the artifacts folder.
+// moving with the time slider and with play, the torque and path error strip in step with it,
+// joint sliders posing the design and saving it as .l (read back by d2k check and d2k view,
+// with --d2k) and PNG, and the page opened from file:// saying how to serve it. Saves
+// screenshots to the artifacts folder.
 // usage: node browser_test.mjs --report RUN_DIR/report.html --view VIEW_DIR --artifacts DIR
-//                              [--plots N] [--chromium PATH]
+//                              [--plots N] [--chromium PATH] [--d2k D2K_BINARY]
 // Exit status 0 when every check passes; the last line is "N passed, M failed".
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
+import { execFileSync } from 'node:child_process';
 import zlib from 'node:zlib';
 import { chromium } from 'playwright-core';
 
@@ -19,6 +23,7 @@ if (!args.report || !args.view || !args.artifacts) {
   process.exit(2);
 }
 fs.mkdirSync(args.artifacts, { recursive: true });
+args.d2k = args.d2k || process.env.D2K_BINARY;
 
 // ---- checks and their tally
 let passed = 0, failed = 0;
@@ -88,7 +93,8 @@ function changed(a, b) {
 }
 
 // ---- a static file server for the two folders, on loopback only
-const mounts = { '/report/': path.dirname(path.resolve(args.report)), '/view/': path.resolve(args.view) };
+const posedDir = fs.mkdtempSync(path.join(os.tmpdir(), 'd2k-posed-'));  // d2k view of a saved pose
+const mounts = { '/report/': path.dirname(path.resolve(args.report)), '/view/': path.resolve(args.view), '/posed/': posedDir };
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.xml': 'application/xml',
   '.csv': 'text/csv', '.json': 'application/json', '.png': 'image/png', '.l': 'text/plain', '.wasm': 'application/wasm' };
 const server = http.createServer((req, res) => {
@@ -212,13 +218,118 @@ try {
     await view.locator('#play').click();
     check('play advances the trajectory', after > before, 'frame ' + before + ' to ' + after);
   }
+  if (state.state === 'ready' && state.frames > 1) await stripChecks(view, drawn, state.frames);
+  if (state.state === 'ready') await poseChecks(view, drawn, canvas);
   check('viewer has no script errors', viewErrors.length === 0, viewErrors.join('; '));
+  await fileUrlChecks();
 } catch (e) {
   check('browser session', false, String(e && e.stack ? e.stack : e));
 } finally {
   await context.close();
   server.close();
   fs.rmSync(profile, { recursive: true, force: true });
+  fs.rmSync(posedDir, { recursive: true, force: true });
+}
+
+// the strip under the 3D view: torque shares and path error drawn, the saturating joint named,
+// the cursor following the slider, a click on the strip picking the frame
+async function stripChecks(view, drawn, frames) {
+  const strip = view.locator('#strip canvas');
+  await drawn(() => view.evaluate(() => window.d2kViewer.setFrame(0)));
+  const s0 = await view.evaluate(() => window.d2kViewer.strip && window.d2kViewer.strip.cursor());
+  const first = decodePng(await strip.screenshot({ path: shot('viewer-strip-start.png') }));
+  check('strip plots curves', colourStats(first).colours >= 8 && colourStats(first).other > 0.02,
+    colourStats(first).colours + ' colours, ' + (100 * colourStats(first).other).toFixed(1) + '% drawn');
+  const legend = await view.$$eval('#strip-legend div', (ds) => ds.map((d) => ({ text: d.textContent, sat: d.className === 'sat',
+    joint: d.dataset.joint, peak: Number(d.dataset.peak) })));
+  const joints = await view.evaluate(() => Object.keys(window.d2kViewer.joints()).length);
+  const rated = legend.filter((e) => e.joint);
+  check('strip has a torque curve per actuated joint and the path error', rated.length === joints &&
+    legend.some((e) => /^path error peak/.test(e.text)), rated.length + ' torque curves for ' + joints + ' joints');
+  const saturating = rated.filter((e) => e.sat);
+  check('strip marks the joint over its rating', saturating.length > 0 && saturating.every((e) => e.peak > 1) &&
+    rated.filter((e) => !e.sat).every((e) => e.peak <= 1), saturating.map((e) => e.text).join(', ') || 'none');
+  await drawn(() => view.locator('#time').fill(String(frames - 1)));
+  const s1 = await view.evaluate(() => window.d2kViewer.strip.cursor());
+  const last = decodePng(await strip.screenshot({ path: shot('viewer-strip-end.png') }));
+  check('strip cursor follows the slider', s1 > s0 + 100 && changed(first, last) > 0.001,
+    'cursor x ' + s0.toFixed(0) + ' to ' + s1.toFixed(0) + ', ' + (100 * changed(first, last)).toFixed(2) + '% changed');
+  // a click halfway along the time axis picks a frame near the middle
+  const box = await strip.boundingBox();
+  const mid = (s0 + s1) / 2;
+  await drawn(() => view.mouse.click(box.x + mid, box.y + box.height / 2));
+  const picked = await view.evaluate(() => window.d2kViewer.frame);
+  check('a click on the strip picks the frame', Math.abs(picked - (frames - 1) / 2) < frames / 20,
+    'frame ' + picked + ' of ' + frames);
+}
+
+// joint sliders: one per joint; moving one poses the design by hand; Save .l writes the pose
+// (d2k check accepts it, d2k view shows it); Save PNG writes the 3D view
+async function poseChecks(view, drawn, canvas) {
+  const names = await view.$$eval('#joint-sliders input', (is) => is.map((i) => i.dataset.joint));
+  const joints = await view.evaluate(() => window.d2kViewer.joints());
+  check('a slider per joint', names.length > 0 && names.length === Object.keys(joints).length, names.join(', '));
+  if (!names.length) return;
+  const before = decodePng(await canvas.screenshot());
+  const slider = view.locator('#joint-sliders input').nth(1);
+  const [lo, hi] = await slider.evaluate((i) => [Number(i.min), Number(i.max)]);
+  const target = lo + 0.8 * (hi - lo);
+  await drawn(() => slider.fill(String(target)));
+  const posed = await view.evaluate(() => ({ manual: window.d2kViewer.manual, joints: window.d2kViewer.joints() }));
+  const after = decodePng(await canvas.screenshot({ path: shot('viewer-posed.png') }));
+  await view.screenshot({ path: shot('viewer-posed-page.png') });
+  check('a joint slider moves the design', posed.manual && Math.abs(posed.joints[names[1]] - target) < (hi - lo) / 500 &&
+    changed(before, after) > 0.002, names[1] + ' = ' + posed.joints[names[1]].toFixed(3) + ', ' +
+    (100 * changed(before, after)).toFixed(2) + '% of pixels changed');
+
+  const saved = path.join(args.artifacts, 'viewer-pose.l');
+  const [download] = await Promise.all([view.waitForEvent('download'), view.locator('#save-l').click()]);
+  await download.saveAs(saved);
+  const text = fs.readFileSync(saved, 'utf8');
+  const pose = Object.fromEntries([...text.matchAll(/\((\w+) (-?[0-9.e+-]+)\)/g)].filter((mt) => mt[1] in joints)
+    .map((mt) => [mt[1], Number(mt[2])]));
+  check('Save .l writes the design with its pose', /^\(pose /m.test(text) && names.every((n) => pose[n] === posed.joints[n]),
+    Object.keys(pose).length + ' joints in ' + saved);
+  if (args.d2k) {
+    let out = '';
+    try {
+      out = execFileSync(args.d2k, ['check', saved], { encoding: 'utf8' });
+    } catch (e) {
+      out = String(e.stdout) + String(e.stderr);
+    }
+    check('d2k check accepts the saved pose', out.includes(': ok (') && out.includes('a pose of ' + names.length + ' joints'),
+      out.trim());
+    execFileSync(args.d2k, ['view', saved, '-o', posedDir], { encoding: 'utf8' });
+    const again = await view.context().newPage();
+    await again.goto(base + '/posed/index.html', { waitUntil: 'load' });
+    await again.waitForFunction(() => document.body.dataset.state !== 'loading', null, { timeout: 120000 });
+    const shown = await again.evaluate(() => window.d2kViewer.ready && window.d2kViewer.joints());
+    check('d2k view of the saved .l shows its pose', shown && names.every((n) => Math.abs(shown[n] - pose[n]) < 1e-12),
+      shown ? names[1] + ' = ' + shown[names[1]] : 'not ready');
+    await again.close();
+  }
+
+  const [png] = await Promise.all([view.waitForEvent('download'), view.locator('#save-png').click()]);
+  const pngFile = path.join(args.artifacts, 'viewer-saved.png');
+  await png.saveAs(pngFile);
+  const picture = decodePng(fs.readFileSync(pngFile));
+  const size = await canvas.evaluate((c) => [c.width, c.height]);
+  check('Save PNG writes the 3D view', picture.width === size[0] && picture.height === size[1] &&
+    colourStats(picture).colours > 50, picture.width + 'x' + picture.height + ', ' + colourStats(picture).colours + ' colours');
+}
+
+// opened from file:// the page cannot run, and says how to serve its folder
+async function fileUrlChecks() {
+  const page = await context.newPage();
+  const dir = path.resolve(args.view);
+  await page.goto('file://' + dir + '/index.html', { waitUntil: 'load' });
+  const seen = await page.evaluate(() => ({ state: document.body.dataset.state,
+    visible: getComputedStyle(document.getElementById('status')).display !== 'none',
+    command: (document.getElementById('serve-command') || {}).textContent || '' }));
+  await page.screenshot({ path: shot('viewer-file-url.png') });
+  check('opened from file:// it says how to serve the folder', seen.state === 'file' && seen.visible &&
+    seen.command === "python3 -m http.server -d '" + dir + "' 8000 --bind 127.0.0.1", seen.command);
+  await page.close();
 }
 console.log('screenshots in ' + path.resolve(args.artifacts));
 console.log(passed + ' passed, ' + failed + ' failed');

@@ -27,6 +27,11 @@ ComponentDB parse_component_db(const std::string& text, const std::string& file)
 // @throws InputError as parse_component_db, or naming path when it cannot be read or is larger
 //         than kMaxComponentDBBytes
 ComponentDB read_component_db(const std::string& path);
+// as above, but a malformed item is appended to problems and parsing goes on at the next line
+// that starts (column 1) with `context`, `componentList` or a component type; every reference
+// to something undefined is a problem of its own
+ComponentDB parse_component_db(const std::string& text, const std::string& file, std::vector<InputError>& problems);
+ComponentDB read_component_db(const std::string& path, std::vector<InputError>& problems);
 
 // the catalog bundled with d2k: bundled_data_dir() + "/components/d2k.db" (d2k/io/data_dir.h)
 std::string bundled_component_db_path();

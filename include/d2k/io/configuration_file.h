@@ -33,7 +33,7 @@ struct PopulationEntry {
   bool operator!=(const PopulationEntry& o) const { return !(*this == o); }
 };
 
-// a configuration file: a module list, then optionally the task parameters
+// a configuration file: a module list, then optionally the task parameters and a pose
 // file names the text in error messages
 // @throws InputError "file:line:col: expected X, found Y" on malformed or over-large text and on
 // a graph that check_graph rejects
@@ -41,6 +41,23 @@ Configuration parse_configuration(const std::string& text, const std::string& fi
 // @throws InputError as parse_configuration, or when the file cannot be read or is larger than
 // kMaxConfigurationFileBytes
 Configuration read_configuration(const std::string& path);
+// as above, but a malformed module, task parameter list, pose or top-level form is appended to
+// problems and reading goes on with the next one; the graph is checked only when nothing was
+// malformed. Unreadable or over-large files still throw.
+Configuration parse_configuration(const std::string& text, const std::string& file, std::vector<InputError>& problems);
+Configuration read_configuration(const std::string& path, std::vector<InputError>& problems);
+
+// a joint position saved with a design (d2k view's joint sliders), in the MuJoCo unit of the
+// joint (rad for hinges, m for slides)
+struct JointValue {
+  std::string joint;      // the joint's MJCF name, e.g. m2_inlineRevolute_joint
+  double value = 0;
+  SourceLocation where;   // its `(` in the file
+};
+// the `(pose (JOINT VALUE) ...)` form of a configuration file; empty when it has none
+// @throws InputError as parse_configuration, and on a malformed pose or a joint named twice
+std::vector<JointValue> parse_pose(const std::string& text, const std::string& file);
+std::vector<JointValue> read_pose(const std::string& path);
 
 // the text form: one module per line, numbers in shortest round-trip form, task parameters on
 // their own line (omitted when empty); parse_configuration gives back an equal configuration.
@@ -53,6 +70,11 @@ std::vector<PopulationEntry> parse_population(const std::string& text, const std
 // @throws InputError as parse_population, or when the file cannot be read or is larger than
 // kMaxPopulationFileBytes
 std::vector<PopulationEntry> read_population(const std::string& path);
+// as above, but a malformed entry is appended to problems and reading goes on at the next form
+// that is a module list; entries with problems are left out
+std::vector<PopulationEntry> parse_population(const std::string& text, const std::string& file,
+                                              std::vector<InputError>& problems);
+std::vector<PopulationEntry> read_population(const std::string& path, std::vector<InputError>& problems);
 
 // entries separated by blank lines; parse_population gives back equal entries
 std::string write_population(const std::vector<PopulationEntry>& entries);

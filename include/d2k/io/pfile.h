@@ -38,6 +38,11 @@ class PFile {
   // parses text; file names it in messages
   // @throws InputError on malformed text (see docs/pfile.md for the grammar and messages)
   static PFile parse(const std::string& text, const std::string& file);
+  // as read() and parse(), but a malformed definition or label is appended to problems and
+  // parsing goes on after the next `;` or at the next `#label`; the result holds every
+  // definition that parsed. A file that cannot be read at all still throws.
+  static PFile read(const std::string& path, std::vector<InputError>& problems);
+  static PFile parse(const std::string& text, const std::string& file, std::vector<InputError>& problems);
 
   const std::string& file() const { return file_; }
   // every context in order of first appearance; the global context "" is always first
@@ -89,6 +94,9 @@ class PFile {
   // (out of range, inconsistent); only the file (line 0) when it is absent or only overridden.
   // Does not mark the variable as read.
   SourceLocation value_location(const std::string& ctx, const std::string& name) const;
+  // where a context starts: its first `#label`, or 1:1 for the global context; only the file
+  // (line 0) when the file has no such context
+  SourceLocation context_location(const std::string& ctx) const;
 
   // makes later lookups of the variable return value, whether or not the file defines it
   // (task parameters); int lookups round it to the nearest integer. value must be finite.
@@ -132,10 +140,15 @@ class PFile {
 
   struct Context {
     std::string name;                                   // label without `#`, "" for global
+    int line = 1;                                       // where its first `#label` is (global: 1:1)
+    int column = 1;
     std::unordered_map<std::string, std::size_t> vars;  // name -> index into variables_
   };
 
   class Parser;
+
+  static std::string read_text(const std::string& path);
+  static PFile parse_text(const std::string& text, const std::string& file, std::vector<InputError>* problems);
 
   // the variable, or nullptr; marks it as read
   const Variable* find(const std::string& ctx, const std::string& name) const;

@@ -19,6 +19,7 @@ namespace d2k {
 
 // one `path` or `relativePath` evComponent
 struct TaskPath {
+  std::string context;      // the p-file context it was read from (for messages)
   std::string label;
   int path_num = 0;         // path group (pathNum)
   int end_point = 0;        // end effector index (endPtNum)
@@ -95,6 +96,10 @@ struct Task {
 Task read_task(const std::string& path);
 // the same from a parsed p-file (unused-variable warnings are left in it for the caller)
 Task read_task(const PFile& p);
+// the same, but with problems each component and each check that fails is kept there and
+// reading goes on with the next (evalType and #evaluator still throw: the rest needs them);
+// the task is usable only when problems stayed empty
+Task read_task(const PFile& p, std::vector<InputError>* problems);
 
 // a copy with the configuration's task parameter values applied (tutorial setVariables):
 // real values from Equation 2.1; int variables take the ival's least significant bit

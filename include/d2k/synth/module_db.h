@@ -28,5 +28,9 @@ ModuleDB parse_module_db(const std::string& text, const std::string& file);
 // @throws InputError as parse_module_db, or when the file cannot be read or is larger than
 //         kMaxModuleDBFileBytes
 ModuleDB read_module_db(const std::string& path);
+// as above, but a malformed entry is appended to problems and reading goes on with the next
+// entry; malformed S-expressions (unbalanced parentheses) still throw
+ModuleDB parse_module_db(const std::string& text, const std::string& file, std::vector<InputError>& problems);
+ModuleDB read_module_db(const std::string& path, std::vector<InputError>& problems);
 
 }  // namespace d2k

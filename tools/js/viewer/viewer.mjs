@@ -1,12 +1,15 @@
 // d2k view: loads model.xml in MuJoCo 3.x (WebAssembly), poses it from trajectory.csv frame by
 // frame (qpos, then mj_forward) and draws every geom and site with three.js at the poses
-// MuJoCo computed. Exposes window.d2kViewer for tests (setFrame, play, pause, showRobot).
+// MuJoCo computed. Under it a strip plots joint torques against their ratings and the path
+// error; joint sliders pose the design by hand and save the pose as .l or the view as PNG.
+// Exposes window.d2kViewer for tests (setFrame, play, pause, showRobot, setJoint).
 import * as THREE from 'three';
 import { OrbitControls } from './OrbitControls.js';
 import loadMujoco from './mujoco_wasm.js';
+import { makeStrip } from './strip.mjs';
 
 const $ = (id) => document.getElementById(id);
-const api = { ready: false, error: null, frames: 0, frame: 0, playing: false, rendered: 0 };
+const api = { ready: false, error: null, frames: 0, frame: 0, playing: false, rendered: 0, manual: false };
 window.d2kViewer = api;
 
 function fail(message) {
@@ -130,9 +133,10 @@ async function main() {
   }
   const get = (file) => fetch(file).then((r) => { if (!r.ok) throw new Error('cannot fetch ' + file); return r; });
   const info = await get('view.json').then((r) => r.json());
-  const [xml, csv] = await Promise.all([
+  const [xml, csv, design] = await Promise.all([
     get('model.xml').then((r) => r.text()),
     info.trajectory ? get('trajectory.csv').then((r) => r.text()) : null,
+    get('design.l').then((r) => r.text()),
   ]);
   const mujoco = await loadMujoco();
   mujoco.FS.writeFile('/model.xml', xml);
@@ -141,6 +145,10 @@ async function main() {
   if (m.nkey > 0) mujoco.mj_resetDataKeyframe(m, d, 0);
   const qpos0 = Float64Array.from(d.qpos);
   const JOINT = mujoco.mjtObj.mjOBJ_JOINT.value;
+  const jointId = new Map();
+  for (let j = 0; j < m.njnt; j++) jointId.set(mujoco.mj_id2name(m, JOINT, j), j);
+  // a posed .l file's joint values replace the keyframe's
+  for (const [name, value] of Object.entries(info.pose || {})) qpos0[m.jnt_qposadr[jointId.get(name)]] = value;
 
   // trajectory columns to qpos indices: q:<joint> for scalar joints, q:<joint>:<k> otherwise
   const coordinate = new Map();
@@ -156,6 +164,10 @@ async function main() {
 
   // renderer, scene, lights
   const host = $('scene');
+  if (!csv) {  // no trajectory, nothing to plot: the 3D view takes the strip's place
+    $('strip').hidden = true;
+    host.style.bottom = '64px';
+  }
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(host.clientWidth, host.clientHeight);
@@ -233,16 +245,24 @@ async function main() {
   scene.add(paths);
 
   let dirty = true;  // the picture is out of date
-  // pose one frame: the trajectory's joint positions into qpos, mj_forward, then every object
-  function pose(i) {
+  // every object at the poses MuJoCo computes for d.qpos
+  function show() {
     dirty = true;
-    const row = traj.rows[i];
-    d.qpos.set(qpos0);
-    for (const [c, q] of qcols) d.qpos[q] = row[c];
     mujoco.mj_forward(m, d);
     const gx = d.geom_xpos, gm = d.geom_xmat, sx = d.site_xpos, sm = d.site_xmat;
     for (const [g, obj] of geoms) place(obj, gx, gm, g);
     for (const [s, obj] of sites) place(obj, sx, sm, s);
+  }
+  let manual = null;  // qpos set by the joint sliders, or null to follow the trajectory
+  let strip = null, sliders = [];
+  // pose one frame: the trajectory's joint positions into qpos, then every object
+  function pose(i) {
+    manual = null;
+    api.manual = false;
+    const row = traj.rows[i];
+    d.qpos.set(qpos0);
+    for (const [c, q] of qcols) d.qpos[q] = row[c];
+    show();
     for (const [marker, x, y, z] of targets) {
       marker.visible = Number.isFinite(row[x]);
       if (marker.visible) marker.position.set(row[x], row[y], row[z]);
@@ -250,6 +270,9 @@ async function main() {
     api.frame = i;
     $('time').value = String(i);
     $('clock').textContent = 't = ' + row[0].toFixed(3) + ' s / ' + traj.rows[traj.rows.length - 1][0].toFixed(2) + ' s';
+    $('pose-mode').textContent = '';
+    for (const s of sliders) s.update();
+    if (strip) strip.draw(i);
   }
 
   // the camera frames the robot's first pose, the via points and the paths, as d2k render does
@@ -290,6 +313,73 @@ async function main() {
   Object.assign(sun.shadow.camera, { left: -reach, right: reach, top: reach, bottom: -reach, near: 0.1, far: 20 * reach });
   sun.shadow.camera.updateProjectionMatrix();
 
+  // the strip: torques against ratings and the path error, with the frame's cursor
+  if (csv) {
+    strip = makeStrip($('strip-canvas'), $('strip-legend'), traj, info.actuators || [], (i) => api.setFrame(i));
+    strip.draw(api.frame);
+  }
+  sliders = jointSliders();
+  $('joints').hidden = sliders.length === 0;
+  $('save-l').addEventListener('click', () => download(posedDesign(), baseName() + '_pose.l', 'text/plain'));
+  $('save-png').addEventListener('click', () => {
+    renderer.render(scene, camera);
+    renderer.domElement.toBlob((png) => download(png, baseName() + '.png', 'image/png'), 'image/png');
+  });
+
+  // one slider per hinge and slide joint (Darwin2K's displayCfg): moving one poses the design
+  // by hand from the frame shown, and pauses playback
+  function jointSliders() {
+    const list = [];
+    for (let j = 0; j < m.njnt; j++) {
+      const type = m.jnt_type[j];
+      if (type !== 2 && type !== 3) continue;  // mjJNT_SLIDE, mjJNT_HINGE
+      const name = mujoco.mj_id2name(m, JOINT, j), adr = m.jnt_qposadr[j];
+      let lo = m.jnt_range[2 * j], hi = m.jnt_range[2 * j + 1];
+      if (!(lo < hi)) [lo, hi] = type === 3 ? [-Math.PI, Math.PI] : [-1, 1];
+      const label = document.createElement('label');
+      const value = document.createElement('span');
+      value.className = 'value';
+      const input = document.createElement('input');
+      Object.assign(input, { type: 'range', min: String(lo), max: String(hi), step: String((hi - lo) / 1000) });
+      input.dataset.joint = name;
+      label.append(name, value, input);
+      $('joint-sliders').append(label);
+      const shown = (q) => type === 3 ? (q * 180 / Math.PI).toFixed(1) + '\u00b0' : (1000 * q).toFixed(1) + ' mm';
+      const update = () => { input.value = String(d.qpos[adr]); value.textContent = shown(d.qpos[adr]); };
+      input.addEventListener('input', () => setJoint(name, Number(input.value)));
+      list.push({ name, adr, update });
+    }
+    return list;
+  }
+  function setJoint(name, q) {
+    const s = sliders.find((x) => x.name === name);
+    if (!s) throw new Error('no joint slider ' + name);
+    setPlaying(false);
+    if (!manual) manual = Float64Array.from(d.qpos);
+    manual[s.adr] = q;
+    d.qpos.set(manual);
+    show();
+    for (const x of sliders) x.update();
+    api.manual = true;
+    $('pose-mode').textContent = '(posed by hand)';
+  }
+  // design.l with the pose of every slider joint (docs/configuration-format.md)
+  function posedDesign() {
+    const text = design.replace(/\(pose[^]*$/, '').trimEnd();
+    return text + '\n(pose' + sliders.map((s) => ' (' + s.name + ' ' + String(d.qpos[s.adr]) + ')').join('') + ')\n';
+  }
+  function baseName() { return info.title.split(' ')[0].replace(/\.l$/, ''); }
+  function download(content, name, type) {
+    const blob = content instanceof Blob ? content : new Blob([content], { type });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+  }
+
   // playback in simulated time: the frame shown is the last one at or before the clock
   const slider = $('time'), button = $('play');
   const times = traj.rows.map((r) => r[0]);
@@ -308,6 +398,7 @@ async function main() {
     api.playing = on && traj.rows.length > 1;
     button.textContent = api.playing ? 'Pause' : 'Play';
     if (api.playing && api.frame >= traj.rows.length - 1) pose(0);
+    else if (api.playing && manual) pose(api.frame);  // back from a pose by hand
     clock = times[api.frame];
     last = performance.now();
   }
@@ -318,6 +409,7 @@ async function main() {
     renderer.setSize(host.clientWidth, host.clientHeight);
     camera.aspect = host.clientWidth / host.clientHeight;
     camera.updateProjectionMatrix();
+    if (strip) strip.draw(api.frame);
     dirty = true;
   });
 
@@ -352,6 +444,10 @@ async function main() {
   api.play = () => setPlaying(true);
   api.pause = () => setPlaying(false);
   api.showRobot = (on) => { for (const obj of robot) obj.visible = on; dirty = true; };
+  api.setJoint = setJoint;
+  api.joints = () => Object.fromEntries(sliders.map((s) => [s.name, d.qpos[s.adr]]));
+  api.posedDesign = posedDesign;
+  api.strip = strip && { peaks: strip.peaks, errorPeak: strip.errorPeak, cursor: strip.cursor };
   api.ready = true;
   document.body.dataset.state = 'ready';
   if (!new URLSearchParams(location.search).has('paused')) setPlaying(true);

@@ -240,8 +240,10 @@ class Checker {
   // a pm p-file: its settings, metrics and filters, and every file it names
   void pm(const std::string& path) {
     const PFile p = PFile::read(path);
-    std::optional<PmSettings> s;
-    if (!step([&] { s = read_pm_settings(p); })) {
+    std::vector<InputError> found;
+    const std::optional<PmSettings> s = read_pm_settings(p, &found);
+    if (!clean(found)) {
+      // the files it names are checked only when the settings read whole
       finish(path, "");
       return;
     }

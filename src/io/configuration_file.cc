@@ -95,7 +95,7 @@ class FormReader {
         advance();
       } else if (c == ')') {
         advance();
-        if (--depth == 0) return;
+        if (--depth == 0) break;
       } else if (at_space() || c == ';') {
         skip_space();
       } else {
@@ -557,6 +557,7 @@ Configuration configuration(const std::string& text, const std::string& file, st
       return decltype(read())();
     }
   };
+  const char* last = "the task parameters";
   if (more && !is_pose(form)) {
     c.task_params = item([&] { return task_parameters(form); });
     more = next_form(reader, form, problems);
@@ -565,10 +566,11 @@ Configuration configuration(const std::string& text, const std::string& file, st
     std::vector<JointValue> values = item([&] { return pose(form); });
     if (joint_values) *joint_values = std::move(values);
     more = next_form(reader, form, problems);
+    last = "the pose";
   }
   if (more) {
     item([&] {
-      fail(form, "expected end of file after the task parameters (or the pose), found " + describe(form));
+      fail(form, std::string("expected end of file after ") + last + ", found " + describe(form));
       return 0;
     });
   }

@@ -11,6 +11,7 @@
 
 #include "d2k/io/named_file.h"
 #include "d2k/io/path_file.h"
+#include "d2k/io/problems.h"
 #include "d2k/io/suggest.h"
 
 namespace d2k {
@@ -245,20 +246,6 @@ const TaskPayload* Task::payload(const std::string& label) const {
 
 namespace {
 
-// runs f; with problems, an InputError is kept there and reading goes on with the next step
-template <class F>
-void guarded(std::vector<InputError>* problems, F&& f) {
-  if (!problems) {
-    f();
-    return;
-  }
-  try {
-    f();
-  } catch (const InputError& e) {
-    problems->push_back(e);
-  }
-}
-
 // evalType and #evaluator; returns numComponents
 int read_evaluator(const PFile& p, Task& t) {
   t.eval_type = p.get_string("", "evalType");
@@ -363,30 +350,30 @@ Task read_task(const PFile& p, std::vector<InputError>* problems) {
   t.file = p.file();
   const int n = read_evaluator(p, t);  // nothing else reads without it
   bool counts = false;  // numEndPoints and numBasePoses read, so paths can be checked against them
-  guarded(problems, [&] {
+  keep_going(problems, [&] {
     read_path_evaluator(p, t);
     counts = true;
   });
   bool have_solver = false, have_controller = false;
   const std::size_t before = problems ? problems->size() : 0;
-  for (int i = 0; i < n; ++i) guarded(problems, [&] { read_component(p, i, t, have_solver, have_controller); });
+  for (int i = 0; i < n; ++i) keep_going(problems, [&] { read_component(p, i, t, have_solver, have_controller); });
   // a component that failed to read would show up again as one the list lacks
   if (problems && problems->size() > before) return t;
   // a component the list lacks is reported at the count of the list
   const SourceLocation list = p.value_location("evaluator", "numComponents");
-  guarded(problems, [&] {
+  keep_going(problems, [&] {
     if (!have_controller) throw InputError(list, "expected an sriController evComponent, found none");
   });
-  guarded(problems, [&] {
+  keep_going(problems, [&] {
     if (!have_solver) throw InputError(list, "expected a DEsolver evComponent (kinematicSolver or dynamicSolver), found none");
   });
-  guarded(problems, [&] {
+  keep_going(problems, [&] {
     if (t.paths.empty()) throw InputError(list, "expected at least one path evComponent, found none");
   });
   for (const auto& path : t.paths) {
-    if (counts) guarded(problems, [&] { check_path(p, t, path); });
+    if (counts) keep_going(problems, [&] { check_path(p, t, path); });
   }
-  for (size_t i = 0; i < t.task_params.size(); ++i) guarded(problems, [&] { check_task_param(p, t, i); });
+  for (size_t i = 0; i < t.task_params.size(); ++i) keep_going(problems, [&] { check_task_param(p, t, i); });
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "d2k/io/problems.h"
 #include "settings_text.h"
 
 namespace d2k {
@@ -185,7 +186,7 @@ SelectionMode read_selection_mode(const PFile& p) {
                 why + "); use req (the tutorial's suggestion) or weightedSum");
 }
 
-void read_metrics(const PFile& p, PmSettings& s) {
+void read_metrics(const PFile& p, PmSettings& s, std::vector<InputError>* problems) {
   s.selection_mode = read_selection_mode(p);
   const int spec = p.get_int(kGlobal, "newMetricSpec", 1);
   if (spec != 1) {
@@ -195,9 +196,13 @@ void read_metrics(const PFile& p, PmSettings& s) {
   }
   const int count = required_int(p, "numMetrics", 1);
   require_contexts(p, "metric", count, "numMetrics");
+  bool all = true;
   for (int i = 0; i < count; ++i) {
-    s.metrics.push_back(read_metric_spec(p, "metric" + std::to_string(i), s.selection_mode));
+    all = keep_going(problems, [&] {
+            s.metrics.push_back(read_metric_spec(p, "metric" + std::to_string(i), s.selection_mode));
+          }) && all;
   }
+  if (!all) return;  // the requirement groups need every metric
   const std::vector<int> groups = requirement_groups(s.metrics, s.selection_mode);
   const int last = *std::max_element(groups.begin(), groups.end());
   s.req_start_group = int_in(p, kGlobal, "reqStartGroup", 0, 0);
@@ -218,35 +223,41 @@ void read_parent_selection(const PFile& p, PmSettings& s) {
   s.share_topologies = p.get_flag(kGlobal, "shareTopologies", false);
 }
 
-void read_filters(const PFile& p, PmSettings& s) {
+void read_filters(const PFile& p, PmSettings& s, std::vector<InputError>* problems) {
   const int count = int_in(p, kGlobal, "numFilters", 0, 0);
   require_contexts(p, "filter", count, "numFilters");
   for (int i = 0; i < count; ++i) {
-    FilterSpec f;
-    f.context = "filter" + std::to_string(i);
-    f.class_name = p.get_string(f.context, "class");
-    if (f.class_name.empty()) {
-      bad_value(p, f.context, "class", "expected a cfgFilter class name for `class`, found an empty string");
-    }
-    f.enabled = p.get_flag(f.context, "enabled", true);
-    f.verbose_level = int_in(p, f.context, "verboseLevel", 1, -1, 4);
-    s.filters.push_back(std::move(f));
+    keep_going(problems, [&] {
+      FilterSpec f;
+      f.context = "filter" + std::to_string(i);
+      f.class_name = p.get_string(f.context, "class");
+      if (f.class_name.empty()) {
+        bad_value(p, f.context, "class", "expected a cfgFilter class name for `class`, found an empty string");
+      }
+      f.enabled = p.get_flag(f.context, "enabled", true);
+      f.verbose_level = int_in(p, f.context, "verboseLevel", 1, -1, 4);
+      s.filters.push_back(std::move(f));
+    });
   }
 }
 
 }  // namespace
 
-PmSettings read_pm_settings(const PFile& p) {
+PmSettings read_pm_settings(const PFile& p, std::vector<InputError>* problems) {
   PmSettings s;
-  read_general(p, s);
-  // tutorial: "used as the argument to srand48()"; here the run seed, as --seed is
-  s.random_seed = p.has(kGlobal, "randomSeed") ? int_in(p, kGlobal, "randomSeed", 0, 0) : -1;
-  read_logging(p, s);
-  read_operators(p, s.operators);
-  read_metrics(p, s);
-  read_parent_selection(p, s);
-  read_filters(p, s);
+  keep_going(problems, [&] { read_general(p, s); });
+  keep_going(problems, [&] {
+    // tutorial: "used as the argument to srand48()"; here the run seed, as --seed is
+    s.random_seed = p.has(kGlobal, "randomSeed") ? int_in(p, kGlobal, "randomSeed", 0, 0) : -1;
+  });
+  keep_going(problems, [&] { read_logging(p, s); });
+  keep_going(problems, [&] { read_operators(p, s.operators); });
+  keep_going(problems, [&] { read_metrics(p, s, problems); });
+  keep_going(problems, [&] { read_parent_selection(p, s); });
+  keep_going(problems, [&] { read_filters(p, s, problems); });
   return s;
 }
+
+PmSettings read_pm_settings(const PFile& p) { return read_pm_settings(p, nullptr); }
 
 }  // namespace d2k

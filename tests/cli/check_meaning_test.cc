@@ -277,4 +277,21 @@ TEST(CheckMeaning, APoseNamesJointsOfTheDesignWithinTheirLimits) {
   EXPECT_EQ(lines_about(r.out, bad), expected) << r.out;
 }
 
+// each metric and filter of a pm is read on its own: an unknown metric and a metric without
+// its scale are both reported, the scale at the context that lacks it
+TEST(CheckMeaning, APmFileReportsEveryMetricsProblem) {
+  std::string pm = d2k::read_text_file(src + "/tests/data/synth_run/pm.p");
+  pm = replaced(pm, "\"actuatorSaturationMetric\"", "\"actuatorSaturatonMetric\"");
+  pm = replaced(pm, "double afdi = -2;\n", "");
+  const std::string file = write("metrics_pm.p", pm);
+  const CommandResult r = d2k_command("check " + file);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":43:15: UNKNOWN",
+      ":52:1: missing required variable `double afdi` (or `double scale`) in context #metric2",
+      ": 2 problems",
+  };
+  EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+}
+
 }  // namespace

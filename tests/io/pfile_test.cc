@@ -345,10 +345,10 @@ TEST(PFile, ConditionalRequiredVariables) {
   // readPath = 1 makes pathFilename required
   PFile with = PFile::parse(head + "int readPath = 1;\n", "path.p");
   EXPECT_EQ(error_of([&] { read(with); }),
-            "path.p: missing required variable `char pathFilename[]` in context #evComponent2");
+            "path.p:1:1: missing required variable `char pathFilename[]` in context #evComponent2");
   // and so does the default of readPath
   EXPECT_EQ(error_of([&] { read(PFile::parse(head, "path.p")); }),
-            "path.p: missing required variable `char pathFilename[]` in context #evComponent2");
+            "path.p:1:1: missing required variable `char pathFilename[]` in context #evComponent2");
   PFile without = PFile::parse(head + "int readPath = 0;\n", "path.p");
   EXPECT_EQ(read(without), "");
   PFile named = PFile::parse(head + "int readPath = 1; char pathFilename[] = \"a.path\";\n", "path.p");
@@ -385,15 +385,18 @@ TEST(PFile, LookupErrorsNameTheVariable) {
             "t.p:1:22: expected one of `weightedSum`, `cdf`, `mdf`, `req` for enum `selectionMode`, found "
             "identifier `reqq`");
   EXPECT_EQ(error_of([&] { p.get_int("", "numMetrics"); }),
-            "t.p: missing required variable `int numMetrics` in the global context");
+            "t.p:1:1: missing required variable `int numMetrics` in the global context");
   EXPECT_EQ(error_of([&] { p.get_int("evaluator", "numComponents"); }),
-            "t.p: missing required variable `int numComponents` in context #evaluator");
+            "t.p:2:1: missing required variable `int numComponents` in context #evaluator");
   EXPECT_EQ(error_of([&] { p.get_double("evaluator", "simTimeout"); }),
-            "t.p: missing required variable `double simTimeout` in context #evaluator");
+            "t.p:2:1: missing required variable `double simTimeout` in context #evaluator");
   EXPECT_EQ(error_of([&] { p.get_string("evaluator", "evalParamFile"); }),
-            "t.p: missing required variable `char evalParamFile[]` in context #evaluator");
+            "t.p:2:1: missing required variable `char evalParamFile[]` in context #evaluator");
   EXPECT_EQ(error_of([&] { p.get_enum("", "mode", {"MIN"}); }),
-            "t.p: missing required variable `enum mode` in the global context");
+            "t.p:1:1: missing required variable `enum mode` in the global context");
+  // a context the file lacks: only the file, and that the context is not there
+  EXPECT_EQ(error_of([&] { p.get_int("metric0", "priority"); }),
+            "t.p: missing required variable `int priority` in context #metric0 (the file has no #metric0)");
   EXPECT_EQ(error_of([&] { p.get_int("evaluator", "dt"); }), "t.p:3:8: expected `dt` to be an int, found double `dt`");
   EXPECT_EQ(error_of([&] { p.get_int("evaluator", "dt", 1); }), "t.p:3:8: expected `dt` to be an int, found double `dt`");
   EXPECT_EQ(error_of([&] { p.get_double("evaluator", "evalType", 1); }),
@@ -411,7 +414,7 @@ TEST(PFile, LookupErrorsNameTheVariable) {
             "t.p:7:8: expected all of `originPosX`, `originPosY`, `originPosZ` in #pathEvaluator, found `originPosX` "
             "without `originPosY`");
   EXPECT_EQ(error_of([&] { p.get_vector("pathEvaluator", "goal"); }),
-            "t.p: missing required variable `double goalX` in context #pathEvaluator");
+            "t.p:6:1: missing required variable `double goalX` in context #pathEvaluator");
   EXPECT_EQ(error_of([&] { p.get_quaternion("pathEvaluator", "originOrientation"); }),
             "t.p:9:8: expected a non-zero quaternion `originOrientationR`, `originOrientationI`, "
             "`originOrientationJ`, `originOrientationK`, found all four zero");
@@ -419,7 +422,7 @@ TEST(PFile, LookupErrorsNameTheVariable) {
             "t.p:11:8: expected all of `halfR`, `halfI`, `halfJ`, `halfK` in #pathEvaluator, found `halfJ` without "
             "`halfR`");
   EXPECT_EQ(error_of([&] { p.get_quaternion("pathEvaluator", "goal"); }),
-            "t.p: missing required variable `double goalR` in context #pathEvaluator");
+            "t.p:6:1: missing required variable `double goalR` in context #pathEvaluator");
 }
 
 TEST(PFile, GrammarCornerCases) {

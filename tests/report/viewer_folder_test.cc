@@ -43,7 +43,7 @@ TEST(ViewerFolder, WritesThePageModelTrajectoryAndPackages) {
   t.columns = {"time", "q:j1", "q:j2", "q:f:0", "q:f:6", "tcp0.x"};
   t.rows = {{0, 0, 0, 1, 1, 0.3}, {0.01, 0.1, 0.02, 1, 1, 0.31}};
   write_viewer(dir.string(), {"two.l", kModel, &t, "t.csv"}, src + "/tools/js");
-  for (const char* f : {"index.html", "viewer.mjs", "mujoco_wasm.js", "three.module.js", "three.core.js",
+  for (const char* f : {"index.html", "viewer.mjs", "strip.mjs", "design.l", "mujoco_wasm.js", "three.module.js", "three.core.js",
                         "OrbitControls.js", "model.xml", "trajectory.csv", "view.json"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   }
@@ -89,6 +89,35 @@ TEST(ViewerFolder, RefusesTrajectoriesThatDoNotFitTheModel) {
   EXPECT_EQ(error_of(t, src + "/tools/js", "<mujoco><worldbody><geom/></worldbody>").rfind("MuJoCo rejected the model: ", 0), 0u);
 }
 
+// what the strip and the joint sliders need: each rated actuator's joint and rating, the
+// design's .l text, and the pose to start from, which must name hinge or slide joints
+TEST(ViewerFolder, WritesRatingsTheDesignAndThePose) {
+  std::string model = kModel;
+  model.replace(model.find("</mujoco>"), 9,
+                "<actuator><motor name=\"m1\" joint=\"j1\" forcelimited=\"true\" forcerange=\"-3 2.5\"/>"
+                "<motor name=\"free_motor\" joint=\"j2\"/></actuator></mujoco>");
+  const test::ScratchDir tmp("view_test");
+  ViewerContent c{"two.l", model, nullptr, ""};
+  c.design_text = "((fixedBase nil nil))\n";
+  c.pose = {{"j1", 0.5, {"p.l", 3, 7}}, {"j2", -0.01, {"p.l", 3, 15}}};
+  write_viewer((tmp / "v").string(), c, src + "/tools/js");
+  EXPECT_EQ(read_text_file((tmp / "v" / "design.l").string()), c.design_text);
+  const auto info = nlohmann::json::parse(read_text_file((tmp / "v" / "view.json").string()));
+  EXPECT_EQ(info["actuators"], nlohmann::json::parse(R"([{"name": "m1", "joint": "j1", "rating": 3}])"));
+  EXPECT_EQ(info["pose"], nlohmann::json::parse(R"({"j1": 0.5, "j2": -0.01})"));
+
+  for (const char* joint : {"j9", "f"}) {
+    c.pose = {{joint, 0, {"p.l", 4, 8}}};
+    try {
+      write_viewer((tmp / "v").string(), c, src + "/tools/js");
+      ADD_FAILURE() << joint;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "p.l:4:8: expected a hinge or slide joint of the design in the pose, found `" + std::string(joint) + "`");
+    }
+  }
+}
+
 TEST(ViewerFolder, CommandShowsTheDesignInItsTaskWithItsSimulatedOrRecordedTrajectory) {
   const test::ScratchDir tmp("view_test");
   const fs::path dir = tmp / "arm", rec = tmp / "arm.csv";
@@ -115,6 +144,18 @@ TEST(ViewerFolder, CommandShowsTheDesignInItsTaskWithItsSimulatedOrRecordedTraje
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, rec.string() + ":1:28: expected q: columns naming joints of the model, found `q:elbow`\n");
   EXPECT_EQ(d2k_command("view " + src + "/tasks/arm_path/robot.l").status, 2);
+
+  // a posed .l: the page starts from its pose; a joint the design lacks is refused where it is
+  const fs::path posed = tmp / "posed.l";
+  const std::string robot = read_text_file(src + "/tasks/arm_path/robot.l");
+  write_file_atomically(posed.string(), robot + "(pose (m2_offsetElbow_q 0.75))\n");
+  r = d2k_command("view " + posed.string() + " -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(read_text_file((dir / "view.json").string()))["pose"]["m2_offsetElbow_q"], 0.75);
+  write_file_atomically(posed.string(), robot + "(pose (m2_offsetElbow_q 0.75) (m3_elbow 1))\n");
+  r = d2k_command("view " + posed.string() + " -o " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, posed.string() + ":39:31: expected a hinge or slide joint of the design in the pose, found `m3_elbow`\n");
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ TEST(DofFilter, AcceptsTheRange) {
 TEST(DofFilter, ReadErrors) {
   DofFilter f;
   EXPECT_EQ(error_of([&] { f.read(PFile::parse("int min = 1;", "pm.p"), ""); }),
-            "pm.p: missing required variable `int max` in the global context");
+            "pm.p:1:1: missing required variable `int max` in the global context");
   EXPECT_EQ(error_of([&] { f.read(PFile::parse("#f\nint min = 5;\nint max = 3;", "pm.p"), "f"); }),
             "pm.p:3:11: expected `max` of at least 5 (`min`), found 3");
 }
@@ -122,10 +122,10 @@ TEST(ModuleRedundancyFilter, RejectsIllegalAdjacentPairs) {
 TEST(ModuleRedundancyFilter, ReadErrors) {
   ModuleRedundancyFilter f;
   auto error = [&](const std::string& text) { return error_of([&] { f.read(PFile::parse(text, "pm.p"), ""); }); };
-  EXPECT_EQ(error(""), "pm.p: missing required variable `int numIllegalPairs` in the global context");
+  EXPECT_EQ(error(""), "pm.p:1:1: missing required variable `int numIllegalPairs` in the global context");
   EXPECT_EQ(error("int numIllegalPairs = -1;"), "pm.p:1:23: expected `numIllegalPairs` between 0 and 10000, found -1");
   EXPECT_EQ(error("int numIllegalPairs = 1; char moduleName1_0[] = \"inlineRevolute\";"),
-            "pm.p: missing required variable `char moduleName2_0[]` in the global context");
+            "pm.p:1:1: missing required variable `char moduleName2_0[]` in the global context");
   std::string names;
   for (const auto& t : module_types()) names += (names.empty() ? "" : ", ") + t.name;
   EXPECT_EQ(error("int numIllegalPairs = 1; char moduleName1_0[] = \"inlineRevolut\"; char moduleName2_0[] = \"x\";"),

@@ -97,5 +97,8 @@ struct PmSettings {
 // @throws InputError at the variable for a wrong type or unusable value, and naming the file for
 //   a missing required one (rules in docs/selection.md)
 PmSettings read_pm_settings(const PFile& p);
+// the same, but with problems each group of settings, metric and filter that fails is kept
+// there and reading goes on with the next; the settings are usable only when it stayed empty
+PmSettings read_pm_settings(const PFile& p, std::vector<InputError>* problems);
 
 }  // namespace d2k

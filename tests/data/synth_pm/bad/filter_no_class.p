@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `char class[]` in context #filter0
+// expect: <file>:18:1: missing required variable `char class[]` in context #filter0
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `double min` in context #metric0
+// expect: <file>:11:1: missing required variable `double min` in context #metric0
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `char name[]` in context #metric0
+// expect: <file>:11:1: missing required variable `char name[]` in context #metric0
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `int priority` in context #metric0 (selectionMode is req)
+// expect: <file>:11:1: missing required variable `int priority` in context #metric0 (selectionMode is req)
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

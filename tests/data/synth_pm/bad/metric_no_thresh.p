@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `double thresh` in context #metric0 (op is `>=`)
+// expect: <file>:11:1: missing required variable `double thresh` in context #metric0 (op is `>=`)
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `char evalParamFile[]` in the global context
+// expect: <file>:1:1: missing required variable `char evalParamFile[]` in the global context
 int readPopulation = 0;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `int readPopulation` in the global context
+// expect: <file>:1:1: missing required variable `int readPopulation` in the global context
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";
 char evalParamFile[] = "eval.p";

@@ -1,4 +1,4 @@
-// expect: <file>: missing required variable `char popFilename[]` in the global context (readPopulation is 1)
+// expect: <file>:1:1: missing required variable `char popFilename[]` in the global context (readPopulation is 1)
 int readPopulation = 1;
 int numTaskParams = 0;
 char evalType[] = "pathEvaluator";

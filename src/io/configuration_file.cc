@@ -544,6 +544,7 @@ Configuration configuration(const std::string& text, const std::string& file, st
   const std::size_t before = problems ? problems->size() : 0;
   SExpr form;
   if (!next_form(reader, form, problems)) {
+    if (problems && problems->size() > before) return {};  // the form it could not read was the list
     throw InputError(reader.end(), std::string("expected a module list ") + kModuleListForm + ", found end of file");
   }
   Configuration c = module_list(form, problems);
@@ -625,7 +626,11 @@ PopulationEntry entry(FormReader& reader, SExpr& form, bool& more, std::vector<I
   PopulationEntry e;
   const std::size_t before = problems ? problems->size() : 0;
   e.config = module_list(form, problems);
-  if (!next_form(reader, form, problems)) throw InputError(reader.end(), std::string(kTaskParams) + "end of file");
+  if (!next_form(reader, form, problems)) {
+    more = false;
+    if (problems && problems->size() > before) return e;  // the form it could not read was the parameters
+    throw InputError(reader.end(), std::string(kTaskParams) + "end of file");
+  }
   e.config.task_params = task_parameters(form);
   more = next_form(reader, form, problems);
   if (more && is_metrics(form)) {

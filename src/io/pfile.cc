@@ -422,11 +422,13 @@ SourceLocation PFile::context_location(const std::string& ctx) const {
   return at(contexts_[c->second].line, contexts_[c->second].column);
 }
 
-// at the context that lacks it (1:1 for the global one), or the file when the context is absent
+// at the context that lacks it: its label, or 1:1 (the start of the file) for the global
+// context and for a context the file does not have
 void PFile::missing(const std::string& ctx, const std::string& declaration) const {
   const SourceLocation where = context_location(ctx);
-  throw InputError(where, "missing required variable " + d2k::quoted(declaration) + " " + in_context(ctx) +
-                              (where.line == 0 ? " (the file has no #" + ctx + ")" : ""));
+  throw InputError(where.line > 0 ? where : at(1, 1), "missing required variable " + d2k::quoted(declaration) + " " +
+                                                          in_context(ctx) +
+                                                          (where.line == 0 ? " (the file has no #" + ctx + ")" : ""));
 }
 
 void PFile::wrong_type(const Variable& v, const std::string& expected) const {

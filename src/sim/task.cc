@@ -155,6 +155,11 @@ void read_collisions(const PFile& p, const std::string& ctx, Task& t) {
 
 void read_component(const PFile& p, int n, Task& t, bool& have_solver, bool& have_controller) {
   const std::string ctx = "evComponent" + std::to_string(n);
+  if (p.context_location(ctx).line == 0) {
+    fail_at(p, "evaluator", "numComponents",
+            "expected a context #" + ctx + " (numComponents is " + std::to_string(p.get_int("evaluator", "numComponents")) +
+                "), found none");
+  }
   if (!p.get_flag(ctx, "enabled", true)) return;
   const std::string cls = p.get_string(ctx, "class");
   if (cls == "path" || cls == "relativePath") {

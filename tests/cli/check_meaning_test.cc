@@ -150,7 +150,7 @@ TEST(CheckMeaning, ModuleDBEntriesAreBuiltOverTheirWholeRanges) {
       ":4:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
       "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
       "palletFork), found `noSuchModule`",
-      ":5:36: expected `nil` attachments in a module database entry, found list",
+      ":5:35: expected `nil` attachments in a module database entry, found list",
       ":2:2: expected a size of at least 0 m for parameter length of hollowTube, found -0.1 (with every `var` "
       "parameter at its min)",
       ": 4 problems (module DB with 5 modules; 1 of them build at their written values and at their parameters' min "
@@ -195,11 +195,20 @@ TEST(CheckMeaning, AnEvaluatorReportsEveryComponentsProblemWhereItIs) {
   EXPECT_EQ(r.status, 2) << r.out;
   const std::vector<std::string> expected = {
       ":34:1: missing required variable `double vel` in context #evComponent2",
-      ":50:16: expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
+      ":49:16: expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
       "pidController, rungeKutta4, DEsolver), found `colisionDetector` (did you mean `collisionDetector`?)",
       ": 2 problems",
   };
   EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+  // a component context the file lacks is reported at the count that asks for it
+  const std::string short_of = write("short_eval.p", replaced(d2k::read_text_file(src + "/tasks/arm_path/eval.p"),
+                                                              "int numComponents = 4;", "int numComponents = 5;"));
+  const CommandResult s = d2k_command("check " + short_of);
+  EXPECT_EQ(s.status, 2) << s.out;
+  EXPECT_EQ(lines_about(s.out, short_of),
+            (std::vector<std::string>{":5:21: expected a context #evComponent4 (numComponents is 5), found none",
+                                      ": 1 problem"}))
+      << s.out;
 }
 
 // configurations go on at the next module, populations at the next entry, componentDBs at
@@ -215,21 +224,23 @@ TEST(CheckMeaning, DesignsAndCatalogsReportEveryProblem) {
   CommandResult r = d2k_command("check " + config);
   EXPECT_EQ(r.status, 2) << r.out;
   std::vector<std::string> expected = {
-      ":3:41: expected an integer for ival, found atom `x`",
+      ":3:40: expected an integer for ival, found atom `x`",
       ":5:9: expected max >= 1 (the min), found 0",
       ": 2 problems",
   };
   EXPECT_EQ(lines_about(r.out, config), expected) << r.out;
 
   const std::string base = "((fixedBase nil ((0 1 0 const inherit 0)))\n";
-  const std::string pop = write("pop.l", base + " (simpleTool nil nil))\nnil\n" +              // 1: no length
-                                              base + " (simpleTol ((var 0.05 0.2 2 0)) nil))\nnil\n(metrics 1)\n" +  // 4
-                                              base + " (simpleTool ((var 0.05 0.2 2 0)) nil))\n((var 1 0 1 0))\n" +  // 8
+  // four entries, at lines 1, 4, 8 and 11: a tool without its length, a misspelt type, task
+  // parameters whose min is above their max, and a good one
+  const std::string pop = write("pop.l", base + " (simpleTool nil nil))\nnil\n" +
+                                              base + " (simpleTol ((var 0.05 0.2 2 0)) nil))\nnil\n(metrics 1)\n" +
+                                              base + " (simpleTool ((var 0.05 0.2 2 0)) nil))\n((var 1 0 1 0))\n" +
                                               base + " (simpleTool ((var 0.05 0.2 2 0)) nil))\nnil\n");
   r = d2k_command("check " + pop);
   EXPECT_EQ(r.status, 2) << r.out;
   expected = {
-      ":9:9: expected max >= 1 (the min), found 0",
+      ":10:9: expected max >= 1 (the min), found 0",
       ":2:2: expected 1 parameters for simpleTool, found 0",
       ":5:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
       "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
@@ -268,8 +279,8 @@ TEST(CheckMeaning, APoseNamesJointsOfTheDesignWithinTheirLimits) {
   r = d2k_command("check " + bad);
   EXPECT_EQ(r.status, 2) << r.out;
   const std::vector<std::string> expected = {
-      ":42:7: expected a joint of the design in the pose, found `m1_inlineRevolute_qq`",
-      ":42:33: expected m2_offsetElbow_q within its range -2.96706..2.96706, found 3.5",
+      ":39:7: expected a joint of the design in the pose, found `m1_inlineRevolute_qq`",
+      ":39:34: expected m2_offsetElbow_q within its range -2.96706..2.96706, found 3.5",
       ": 2 problems (configuration with 10 modules (fixedBase, 2 x hollowTube, 3 x inlineRevolute, 3 x offsetElbow, "
       "simpleTool), 6 DOF in the graph, 0 task parameters; instantiates to 7 bodies, 6 DOF, 1 end effectors, 24.3357 kg; "
       "a pose of 2 joints)",
@@ -287,7 +298,9 @@ TEST(CheckMeaning, APmFileReportsEveryMetricsProblem) {
   const CommandResult r = d2k_command("check " + file);
   EXPECT_EQ(r.status, 2) << r.out;
   const std::vector<std::string> expected = {
-      ":43:15: UNKNOWN",
+      ":43:15: expected a metric class name (pathCompletionMetric, pathErrorMetric, orientationErrorMetric, "
+      "actuatorSaturationMetric, continuousSaturationMetric, massMetric, energyMetric, powerMetric, timeMetric, "
+      "collisionMetric, jointLimitMetric, linkDeflectionMetric, dofMetric) for `name`, found `actuatorSaturatonMetric`",
       ":52:1: missing required variable `double afdi` (or `double scale`) in context #metric2",
       ": 2 problems",
   };

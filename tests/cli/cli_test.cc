@@ -60,7 +60,8 @@ TEST(Cli, BadInputExitsWithStatusTwoAndTheLocation) {
   std::ofstream(bad) << "((palletFork nil nil)\n";
   CommandResult r = d2k_command("check " + bad.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.out, bad.string() + ":1:1: expected `)` to close this list, found end of file\n");
+  EXPECT_EQ(r.out, bad.string() + ":1:1: expected `)` to close this list, found end of file\n" + bad.string() +
+                       ": 1 problem\n");
   const fs::path typo = scratch("typo.l");
   std::ofstream(typo) << "((fixedBsae nil nil))\n";
   r = d2k_command("check " + typo.string());

@@ -394,9 +394,9 @@ TEST(PFile, LookupErrorsNameTheVariable) {
             "t.p:2:1: missing required variable `char evalParamFile[]` in context #evaluator");
   EXPECT_EQ(error_of([&] { p.get_enum("", "mode", {"MIN"}); }),
             "t.p:1:1: missing required variable `enum mode` in the global context");
-  // a context the file lacks: only the file, and that the context is not there
+  // a context the file lacks: at the start of the file, saying that the context is not there
   EXPECT_EQ(error_of([&] { p.get_int("metric0", "priority"); }),
-            "t.p: missing required variable `int priority` in context #metric0 (the file has no #metric0)");
+            "t.p:1:1: missing required variable `int priority` in context #metric0 (the file has no #metric0)");
   EXPECT_EQ(error_of([&] { p.get_int("evaluator", "dt"); }), "t.p:3:8: expected `dt` to be an int, found double `dt`");
   EXPECT_EQ(error_of([&] { p.get_int("evaluator", "dt", 1); }), "t.p:3:8: expected `dt` to be an int, found double `dt`");
   EXPECT_EQ(error_of([&] { p.get_double("evaluator", "evalType", 1); }),

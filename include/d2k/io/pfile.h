@@ -51,7 +51,8 @@ class PFile {
   bool has(const std::string& ctx, const std::string& name) const;
 
   // required lookups
-  // @throws InputError "<file>: missing required variable `int name` in context #ctx" when absent,
+  // @throws InputError "<file>:L:C: missing required variable `int name` in context #ctx" when
+  //         absent (at the context's label; 1:1 for the global context or one the file lacks),
   //         or at the definition when it has another type
   int get_int(const std::string& ctx, const std::string& name) const;
   // accepts int, float and double variables

@@ -20,8 +20,8 @@ int minLimit = 150;
 int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
 
-int numFilters = 2;
-int numMetrics = 7;
+int numFilters = 3;
+int numMetrics = 8;
 enum selectionMode = req;
 
 // five joints at least: the tool must stay pointing down while it moves in x, y and z
@@ -34,6 +34,12 @@ int max = 7;
 char class[] = "endPointFilter";
 int min = 1;
 int max = 1;
+
+// arms whose joints line up (roll joints in a row) count as DOFs but cannot hold the tool's
+// orientation along the path: every tool must move in all 6 directions (docs/operators.md)
+#filter2
+char class[] = "mobilityFilter";
+int min = 6;
 
 #metric0
 char name[] = "pathCompletionMetric";
@@ -105,3 +111,14 @@ double afdi = -10;
 int priority = 0;
 char op[] = "<=";
 double thresh = 0;
+
+// shaping only (NOP): completion is 0 for every arm that never reaches the start of the path
+// (most early arms are too short or too weak to get there); this ranks them by how close
+// their tool came (startDistanceMetric, m; 10 cm closer doubles the fitness term)
+#metric7
+char name[] = "startDistanceMetric";
+double min = 0;
+double max = 2;
+double afdi = -0.1;
+int priority = 0;
+char op[] = "NOP";

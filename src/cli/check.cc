@@ -312,6 +312,7 @@ class Checker {
       good += builds;
     }
     const size_t n = mdb.modules.size() + found.size();
+    if (n == 0) return finish(path, "module DB with no modules: the pm changes only the kernel's parameters");
     finish(path, "module DB with " + std::to_string(n) + " modules; " +
                      (good == n ? std::string("each builds at its") : std::to_string(good) + " of them build at their") +
                      " written values and at their parameters' min and max");

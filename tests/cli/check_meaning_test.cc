@@ -69,6 +69,9 @@ TEST(CheckMeaning, TheBundledTasksCheckWhole) {
   EXPECT_TRUE(has(r.out, "payload_lift/eval.p: ok (evaluator p-file, pathEvaluator, dynamic")) << r.out;
   EXPECT_EQ(count(r.out, ": ok (module DB with "), 2u) << r.out;
   EXPECT_TRUE(has(r.out, "arm_path/kernel.l: ok (configuration with ")) << r.out;
+  r = d2k_command("check " + src + "/tasks/arm_anchor/pm.p " + src + "/tasks/arm_path/pm_long.p");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(has(r.out, "arm_anchor/moduleDB.l: ok (module DB with no modules")) << r.out;
 }
 
 // a module DB whose second and third entries name contexts the catalog lacks; the first and
@@ -300,7 +303,8 @@ TEST(CheckMeaning, APmFileReportsEveryMetricsProblem) {
   const std::vector<std::string> expected = {
       ":43:15: expected a metric class name (pathCompletionMetric, pathErrorMetric, orientationErrorMetric, "
       "actuatorSaturationMetric, continuousSaturationMetric, massMetric, energyMetric, powerMetric, timeMetric, "
-      "collisionMetric, jointLimitMetric, linkDeflectionMetric, dofMetric) for `name`, found `actuatorSaturatonMetric`",
+      "collisionMetric, jointLimitMetric, linkDeflectionMetric, dofMetric, startDistanceMetric) for `name`, found "
+      "`actuatorSaturatonMetric`",
       ":52:1: missing required variable `double afdi` (or `double scale`) in context #metric2",
       ": 2 problems",
   };

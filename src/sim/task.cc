@@ -13,6 +13,7 @@
 #include "d2k/io/named_file.h"
 #include "d2k/io/path_file.h"
 #include "d2k/io/pfile_plugins.h"
+#include "d2k/io/problems.h"
 #include "d2k/io/suggest.h"
 #include "d2k/sim/task_types.h"
 
@@ -23,8 +24,19 @@ namespace {
   throw InputError(p.value_location(ctx, name), msg);
 }
 
+// where a variable's value is, or its context when it takes its default
+SourceLocation at_value(const PFile& p, const std::string& ctx, const std::string& name) {
+  const SourceLocation v = p.value_location(ctx, name);
+  return v.line > 0 ? v : p.context_location(ctx);
+}
+
 void read_component(const PFile& p, int n, TaskReading& out) {
   const std::string ctx = "evComponent" + std::to_string(n);
+  if (p.context_location(ctx).line == 0) {
+    fail_at(p, "evaluator", "numComponents",
+            "expected a context #" + ctx + " (numComponents is " + std::to_string(p.get_int("evaluator", "numComponents")) +
+                "), found none");
+  }
   if (!p.get_flag(ctx, "enabled", true)) return;
   const std::string cls = p.get_string(ctx, "class");
   const FoundEvComponent found = find_ev_component(cls);
@@ -81,72 +93,116 @@ const TaskPayload* Task::payload(const std::string& label) const {
   return nullptr;
 }
 
-Task read_task(const PFile& p) {
+namespace {
+
+// the evaluator class evalType names
+const EvaluatorType& find_evaluator(const PFile& p, const std::string& eval_type) {
+  const Registry<EvaluatorType>& r = evaluator_registry();
+  const EvaluatorType* evaluator = r.find(eval_type);
+  if (!evaluator) {
+    fail_at(p, "", "evalType",
+            (r.size() == 1 ? "expected evalType \"pathEvaluator\" (the evaluator d2k provides), found "
+                           : "expected an evalType (" + r.names_text() + "), found ") +
+                d2k::quoted(eval_type) + did_you_mean(eval_type, r.names()) + "; " + plugins_note());
+  }
+  return *evaluator;
+}
+
+// every path's group, end point and payloads exist
+void check_path(const PFile& p, const Task& t, const TaskPath& path) {
+  if (path.path_num >= t.num_base_poses) {
+    throw InputError(at_value(p, path.context, "pathNum"), "expected pathNum below numBasePoses (" +
+                                                               std::to_string(t.num_base_poses) + "), found " +
+                                                               std::to_string(path.path_num));
+  }
+  if (path.end_point >= t.num_end_points) {
+    throw InputError(at_value(p, path.context, "endPtNum"),
+                     "expected endPtNum below numEndPoints for path " + d2k::quoted(path.label));
+  }
+  for (const std::string* label : {&path.payload, &path.relative_to}) {
+    if (!label->empty() && !t.payload(*label)) {
+      const char* var = label == &path.payload ? "payloadLabel" : "relativePayloadLabel";
+      throw InputError(at_value(p, path.context, var), "expected a payload labelled " + d2k::quoted(*label) +
+                                                           " for path " + d2k::quoted(path.label) + ", found none");
+    }
+  }
+}
+
+// task parameter i names a variable its component can take
+void check_task_param(const PFile& p, const Task& t, size_t i) {
+  const std::string ev = "evaluator";
+  const TaskParamBinding& b = t.task_params[i];
+  std::string cls = t.eval_type;
+  if (!b.component.empty()) {
+    cls.clear();
+    for (const auto& path : t.paths)
+      if (path.label == b.component) cls = "path";
+    if (t.payload(b.component)) cls = "payload";
+    if (is_sri_label(t, b.component)) cls = "sriController";
+    if (cls.empty()) {
+      const bool detector = t.collisions.enabled && b.component == t.collisions.label;
+      fail_at(p, ev, "taskParamComponentLabel" + std::to_string(i),
+              detector ? "expected the label of a component that takes task parameters (the collisionDetector " +
+                             d2k::quoted(b.component) + " takes none)"
+                       : "expected the label of a path, payload or sriController" +
+                             (t.sri_label.empty() ? std::string() : " (" + d2k::quoted(t.sri_label) + ")") +
+                             ", found " + d2k::quoted(b.component));
+    }
+  }
+  const std::vector<std::string> vars = settable_variables(cls);
+  if (std::find(vars.begin(), vars.end(), b.variable) == vars.end()) {
+    fail_at(p, ev, "taskParamVariableName" + std::to_string(i),
+            "expected a task parameter variable of " + cls + " (" + task_param_variables() + "), found " +
+                d2k::quoted(b.variable));
+  }
+}
+
+// the evComponent list has a controller, a solver and a path
+void check_components(const PFile& p, const TaskReading& reading, std::vector<InputError>* problems) {
+  // a component the list lacks is reported at the count of the list
+  const SourceLocation list = p.value_location("evaluator", "numComponents");
+  keep_going(problems, [&] {
+    if (!reading.have_controller) throw InputError(list, "expected an sriController evComponent, found none");
+  });
+  keep_going(problems, [&] {
+    if (!reading.have_solver) {
+      throw InputError(list, "expected a DEsolver evComponent (kinematicSolver or dynamicSolver), found none");
+    }
+  });
+  keep_going(problems, [&] {
+    if (reading.task.paths.empty()) throw InputError(list, "expected at least one path evComponent, found none");
+  });
+}
+
+}  // namespace
+
+Task read_task(const PFile& p, std::vector<InputError>* problems) {
   // the plugins first: the rest of the file may name their types
   load_pfile_plugins(p);
   Task t;
   t.file = p.file();
   t.eval_type = p.get_string("", "evalType");
-  const EvaluatorType* evaluator = evaluator_registry().find(t.eval_type);
-  if (!evaluator) {
-    const Registry<EvaluatorType>& r = evaluator_registry();
-    fail_at(p, "", "evalType",
-            (r.size() == 1 ? "expected evalType \"pathEvaluator\" (the evaluator d2k provides), found "
-                           : "expected an evalType (" + r.names_text() + "), found ") +
-                d2k::quoted(t.eval_type) + did_you_mean(t.eval_type, r.names()) + "; " + plugins_note());
-  }
-  const std::string ev = "evaluator";
+  const EvaluatorType& evaluator = find_evaluator(p, t.eval_type);  // nothing else reads without it
   TaskReading reading{t};
-  evaluator->read(ParamReader(p, t.eval_type, evaluator_registry().info(t.eval_type)->params), reading);
-  const int n = p.get_int(ev, "numComponents");
-  for (int i = 0; i < n; ++i) read_component(p, i, reading);
-  if (!reading.have_controller) throw InputError({p.file(), 0, 0}, "expected an sriController evComponent, found none");
-  if (!reading.have_solver) throw InputError({p.file(), 0, 0}, "expected a DEsolver evComponent (kinematicSolver or dynamicSolver), found none");
-  if (t.paths.empty()) throw InputError({p.file(), 0, 0}, "expected at least one path evComponent, found none");
-  if (t.num_groups() > t.num_base_poses) {
-    throw InputError({p.file(), 0, 0}, "expected pathNum below numBasePoses (" + std::to_string(t.num_base_poses) +
-                                           "), found a path in group " + std::to_string(t.num_groups() - 1));
-  }
+  bool counts = false;  // numEndPoints and numBasePoses read, so paths can be checked against them
+  keep_going(problems, [&] {
+    evaluator.read(ParamReader(p, t.eval_type, evaluator_registry().info(t.eval_type)->params), reading);
+    counts = true;
+  });
+  const int n = p.get_int("evaluator", "numComponents");
+  const std::size_t before = problems ? problems->size() : 0;
+  for (int i = 0; i < n; ++i) keep_going(problems, [&] { read_component(p, i, reading); });
+  // a component that failed to read would show up again as one the list lacks
+  if (problems && problems->size() > before) return t;
+  check_components(p, reading, problems);
   for (const auto& path : t.paths) {
-    if (path.end_point >= t.num_end_points) {
-      throw InputError({p.file(), 0, 0}, "expected endPtNum below numEndPoints for path " + d2k::quoted(path.label));
-    }
-    for (const std::string* label : {&path.payload, &path.relative_to}) {
-      if (!label->empty() && !t.payload(*label)) {
-        throw InputError({p.file(), 0, 0}, "expected a payload labelled " + d2k::quoted(*label) + " for path " +
-                                               d2k::quoted(path.label) + ", found none");
-      }
-    }
+    if (counts) keep_going(problems, [&] { check_path(p, t, path); });
   }
-  // every task parameter must name a variable its component can take
-  for (size_t i = 0; i < t.task_params.size(); ++i) {
-    const TaskParamBinding& b = t.task_params[i];
-    std::string cls = t.eval_type;
-    if (!b.component.empty()) {
-      cls.clear();
-      for (const auto& path : t.paths)
-        if (path.label == b.component) cls = "path";
-      if (t.payload(b.component)) cls = "payload";
-      if (is_sri_label(t, b.component)) cls = "sriController";
-      if (cls.empty()) {
-        const bool detector = t.collisions.enabled && b.component == t.collisions.label;
-        fail_at(p, ev, "taskParamComponentLabel" + std::to_string(i),
-                detector ? "expected the label of a component that takes task parameters (the collisionDetector " +
-                               d2k::quoted(b.component) + " takes none)"
-                         : "expected the label of a path, payload or sriController" +
-                               (t.sri_label.empty() ? std::string() : " (" + d2k::quoted(t.sri_label) + ")") +
-                               ", found " + d2k::quoted(b.component));
-      }
-    }
-    const std::vector<std::string> vars = settable_variables(cls);
-    if (std::find(vars.begin(), vars.end(), b.variable) == vars.end()) {
-      fail_at(p, ev, "taskParamVariableName" + std::to_string(i),
-              "expected a task parameter variable of " + cls + " (" + task_param_variables() + "), found " +
-                  d2k::quoted(b.variable));
-    }
-  }
+  for (size_t i = 0; i < t.task_params.size(); ++i) keep_going(problems, [&] { check_task_param(p, t, i); });
   return t;
 }
+
+Task read_task(const PFile& p) { return read_task(p, nullptr); }
 
 Task read_task(const std::string& path) { return read_task(PFile::read(path)); }
 

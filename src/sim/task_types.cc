@@ -76,6 +76,7 @@ std::vector<ParamSpec> path_params(bool relative) {
 
 void read_path(const ParamReader& r, TaskReading& out, bool relative) {
   TaskPath path;
+  path.context = r.context();
   path.label = r.pfile().get_string(r.context(), "label", r.context());
   path.path_num = r.integer_unchecked("pathNum");
   path.end_point = r.integer_unchecked("endPtNum");

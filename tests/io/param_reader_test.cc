@@ -41,7 +41,7 @@ TEST(ParamReader, DefaultsComeFromTheDeclaration) {
 }
 
 TEST(ParamReader, RequiredAndRangeErrorsSayWhatWasExpected) {
-  EXPECT_EQ(read_error("#c\n", "vel"), "t.p: missing required variable `double vel` in context #c");
+  EXPECT_EQ(read_error("#c\n", "vel"), "t.p:1:1: missing required variable `double vel` in context #c");
   EXPECT_EQ(read_error("#c\ndouble vel = 0;\n", "vel"), "t.p:2:14: expected a positive `vel`, found 0.000000");
   EXPECT_EQ(read_error("#c\ndouble colorR = 2;\n", "colorR"), "t.p:2:17: expected `colorR` in 0..1, found 2.000000");
   const PFile p = PFile::parse("#c\nint min = -1;\n", "t.p");

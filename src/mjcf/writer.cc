@@ -176,6 +176,9 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   XMLElement* option = child(root, "option");
   option->SetAttribute("timestep", mjcf_number(opt.timestep).c_str());
   option->SetAttribute("integrator", opt.integrator.c_str());
+  option->SetAttribute("gravity", (mjcf_number(opt.gravity.x()) + " " + mjcf_number(opt.gravity.y()) + " " +
+                                   mjcf_number(opt.gravity.z()))
+                                      .c_str());
   if (!opt.textures) {
     if (XMLElement* asset = root->FirstChildElement("asset")) {
       while (XMLElement* t = asset->FirstChildElement("texture")) asset->DeleteChild(t);

@@ -6,11 +6,10 @@
 
 #include "d2k/model/instantiate.h"
 #include "d2k/model/polyhedron_mesh.h"
+#include "d2k/sim/free_floating.h"
 
 namespace d2k {
 namespace {
-
-constexpr double kGravity = 9.81;  // m/s^2, the template's gravity
 
 bool is_flat(const Polyhedron& p) {
   const Aabb box = bounding_box(p);
@@ -52,6 +51,7 @@ MjcfOptions scene_options(const Task& task, const Mechanism& mech, const std::st
   o.base_pose = task.origin;
   o.timestep = task.dt;
   o.integrator = task.dynamic ? task.integrator : "Euler";
+  o.gravity = Eigen::Vector3d(0, 0, -task.gravity);
   for (const auto& path : task.paths) {
     if (path.spec.frame != PathFrame::world) continue;
     // a dense path is drawn with every stride-th point: the picture, not a model per point
@@ -127,6 +127,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   d.config = config;
   d.mechanism = instantiate(config, db);
   const Mechanism& mech = d.mechanism;
+  check_free_base(*d.task, config, mech);
   d.robot_mass = mech.total_mass();
   MjcfOptions scene = scene_options(*d.task, mech, "d2k_design");
   d.mjcf = to_mjcf(mech, scene);
@@ -203,7 +204,7 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
     double beyond = 0;
     for (int c = 1; c < m->nbody; ++c)
       if (m->body_parentid[c] == db_.body) beyond += m->body_subtreemass[c];
-    const double P = kGravity * beyond, w = kGravity * beam.mass_per_length;  // N at the tip, N/m along it
+    const double g = d.task->gravity, P = g * beyond, w = g * beam.mass_per_length;  // N at the tip, N/m along it
     const double L2 = length * length, L3 = L2 * length;
     db_.tip_deflection = (P * L3 / 3 + w * L3 * length / 8) / stiffness;
     db_.tip_slope = (P * L2 / 2 + w * L3 / 6) / stiffness;

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "d2k/mjcf/mujoco_guard.h"
+#include "d2k/sim/free_floating.h"
 #include "d2k/sim/inverse_dynamics.h"
 #include "d2k/sim/kinematics.h"
 
@@ -81,6 +82,7 @@ class Simulation {
     beam_tip_world_.resize(3, nb);
     relative_paths_ = std::any_of(t_.paths.begin(), t_.paths.end(),
                                   [](const TaskPath& p) { return p.spec.frame == PathFrame::relative; });
+    if (const int base = free_base_dof(m_); t_.free_flying && base >= 0) free_.emplace(m_, base);
     completion_.assign(t_.paths.size(), 0.0);
     start_distance_.assign(t_.paths.size(), std::numeric_limits<double>::infinity());
     if (trace_) start_trace();
@@ -137,7 +139,9 @@ class Simulation {
   }
 
   void follow_all_groups() {
-    const bool mobile = !t_.base_fixed && std::any_of(d_.dofs.begin(), d_.dofs.end(), [](const DesignDof& f) { return f.is_base; });
+    // (prepare_design refuses such a design; one made otherwise fails here)
+    if (t_.free_flying && !free_) throw Failure{"the " + t_.eval_type + " needs a free-flying base, the design has none"};
+    const bool mobile = !t_.free_flying && !t_.base_fixed && std::any_of(d_.dofs.begin(), d_.dofs.end(), [](const DesignDof& f) { return f.is_base; });
     for (int g = 0; g < t_.num_groups(); ++g) {
       const std::vector<const TaskPath*> group = t_.group(g);
       if (group.empty()) continue;
@@ -217,8 +221,9 @@ class Simulation {
   }
 
   // kinematics (and for dynamics everything position and velocity dependent) at the current
-  // state; body velocities only where a relative path's frame needs them. Kinematic steps
-  // leave the geoms to the collision check, which places the few it tests.
+  // state; body velocities only where a relative path's frame needs them, the mass matrix
+  // only for a free-flying base. Kinematic steps leave the geoms to the collision check,
+  // which places the few it tests.
   void refresh(bool dynamic) {
     if (dynamic) {
       mj_step1(m_, data_);
@@ -227,6 +232,7 @@ class Simulation {
     body_kinematics(m_, data_);
     com_positions(m_, data_);
     if (relative_paths_) mj_comVel(m_, data_);
+    if (free_) mj_crb(m_, data_);
   }
 
   // every tool slower than the phase's thresholds
@@ -280,8 +286,14 @@ class Simulation {
       xdot_.segment<3>(6 * f) = cmd.linear;
       xdot_.segment<3>(6 * f + 3) = cmd.angular;
     }
+    // a free-flying base is moved by the reactions alone: the ffController accounts for them
+    // (the generalized Jacobian), the sriController ignores them (the base's columns zero)
+    if (free_) {
+      free_->update(m_, data_);
+      if (t_.free_floating_control) free_->generalize(jac_);
+    }
     // baseFixed: a mobile base stays where the task put it (zero columns are inactive DOFs)
-    if (t_.base_fixed) {
+    if (t_.base_fixed || free_) {
       for (const DesignDof& f : d_.dofs)
         if (f.is_base) jac_.col(f.dof).setZero();
     }
@@ -314,6 +326,8 @@ class Simulation {
       throw Failure{std::string("controller failed: ") + to_string(r.status)};
     }
     qdot_ = r.qdot;
+    // a kinematic step moves the free base as the reactions would: momentum stays zero
+    if (free_) free_->conserve_momentum(qdot_);
     return !done && stuck_.update(r.rate, done);
   }
 
@@ -632,6 +646,7 @@ class Simulation {
   Trace* trace_;
   Evaluation ev_;
   SriController sri_;
+  std::optional<FreeFloatingCoupling> free_;  // ffEvaluator: the base's zero-momentum coupling
   StuckDetector stuck_;
   PidController pid_;
   InverseDynamicsScratch dynamics_scratch_;  // per-body working space of the effort recursion

@@ -162,7 +162,7 @@ void check_components(const PFile& p, const TaskReading& reading, std::vector<In
   // a component the list lacks is reported at the count of the list
   const SourceLocation list = p.value_location("evaluator", "numComponents");
   keep_going(problems, [&] {
-    if (!reading.have_controller) throw InputError(list, "expected an sriController evComponent, found none");
+    if (!reading.have_controller) throw InputError(list, "expected an sriController or ffController evComponent, found none");
   });
   keep_going(problems, [&] {
     if (!reading.have_solver) {

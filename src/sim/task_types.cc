@@ -245,6 +245,17 @@ void read_sri(const ParamReader& r, TaskReading& out) {
   t.sri_label = r.text("label");
 }
 
+// the ffController: the sriController's variables, solving with the generalized Jacobian of
+// a free-floating robot, so only under the ffEvaluator (whose robots float in zero g)
+void read_ff(const ParamReader& r, TaskReading& out) {
+  if (!out.task.free_flying) {
+    fail_at(r, "class", "expected the ffController under evalType \"ffEvaluator\" (its robots float freely in zero g), "
+                        "found evalType " + d2k::quoted(out.task.eval_type));
+  }
+  read_sri(r, out);
+  out.task.free_floating_control = true;
+}
+
 std::vector<ParamSpec> pid_params() {
   const PidParams d;
   return {
@@ -380,6 +391,53 @@ void read_path_evaluator(const ParamReader& r, TaskReading& out) {
   }
 }
 
+std::vector<ParamSpec> ff_evaluator_params() {
+  const Task d;
+  std::vector<ParamSpec> s = evaluator_params();
+  const std::vector<ParamSpec> own = {
+      flag_param("useDynamicSimulation", "simulate dynamics with the pidController (else kinematics conserving momentum)")
+          .require(),
+      int_param("numEndPoints", "end effectors the paths use").require(),
+      int_param("numBasePoses", "path groups; each starts where the last left the robot (no base-pose search)").require(),
+      real_param("posThresh0", "m/s", "tool speed below which path following is still").fallback_to(d.pos_thresh[0]).positive(),
+      real_param("orientationThresh0", "rad/s", "tool turn rate below which path following is still")
+          .fallback_to(d.orientation_thresh[0]).positive(),
+      vector_param("originPos", "m", "where the robot's base starts, at rest").fallback_to(0),
+      quaternion_param("originOrientation", "the base's initial orientation").fallback_text("1 0 0 0"),
+      real_param("originPosX", "m", "base x position (task parameter)").task_only(),
+      real_param("originPosY", "m", "base y position (task parameter)").task_only(),
+      real_param("originPosZ", "m", "base z position (task parameter)").task_only(),
+      real_param("originOrientationR", "-", "base orientation, quaternion w (task parameter)").task_only(),
+      real_param("originOrientationI", "-", "base orientation, quaternion x (task parameter)").task_only(),
+      real_param("originOrientationJ", "-", "base orientation, quaternion y (task parameter)").task_only(),
+      real_param("originOrientationK", "-", "base orientation, quaternion z (task parameter)").task_only(),
+      real_param("originHeading", "rad", "the base's initial heading about z, in place of originOrientation").settable(),
+  };
+  s.insert(s.end(), own.begin(), own.end());
+  return s;
+}
+
+// the ffEvaluator: a pathEvaluator whose robot floats in zero g from rest, its base moved
+// only by the reactions (docs/free-flyers.md)
+void read_ff_evaluator(const ParamReader& r, TaskReading& out) {
+  Task& t = out.task;
+  read_evaluator_settings(r, t);
+  t.free_flying = true;
+  t.gravity = 0;
+  t.base_fixed = false;
+  t.dynamic = r.flag("useDynamicSimulation");
+  t.num_end_points = r.integer("numEndPoints");
+  t.num_base_poses = r.integer("numBasePoses");
+  t.pos_thresh[0] = r.real("posThresh0");
+  t.orientation_thresh[0] = r.real("orientationThresh0");
+  t.origin.translation() = r.vector("originPos");
+  if (r.given("originHeading")) {
+    t.origin.linear() = Eigen::AngleAxisd(r.real("originHeading"), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  } else {
+    t.origin.linear() = r.quaternion("originOrientation").toRotationMatrix();
+  }
+}
+
 Registry<EvaluatorType>& evaluator_registry() {
   static Registry<EvaluatorType> r = [] {
     // built in, even when a plugin touches the registry first
@@ -388,6 +446,9 @@ Registry<EvaluatorType>& evaluator_registry() {
     r.add({"pathEvaluator", "the robot's end effectors follow the task's paths, group by group from base poses",
            path_evaluator_params(), {}, {}},
           {read_path_evaluator});
+    r.add({"ffEvaluator", "a free-flying robot in zero g follows the task's paths in the inertial frame, its base reacting freely",
+           ff_evaluator_params(), {}, {}},
+          {read_ff_evaluator});
     return r;
   }();
   return r;
@@ -449,6 +510,10 @@ Registry<EvComponentType>& controller_registry() {
     r.add({"sriController", "end-effector velocities to joint velocities by the singularity-robust inverse",
            sri_params(), {}, {}},
           {read_sri});
+    r.add({"ffController",
+           "the sriController for free-flying robots: the generalized Jacobian of zero momentum moves the tools in the inertial frame",
+           sri_params(), {}, {}},
+          {read_ff});
     r.add({"pidController", "joint PID turning commanded velocities into efforts (dynamic simulation)",
            pid_params(), {}, {}},
           {read_pid});

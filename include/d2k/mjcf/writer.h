@@ -74,6 +74,7 @@ struct MjcfOptions {
   Pose base_pose = Pose::Identity();  // where the base module's frame sits in the world
   double timestep = 0.002;            // s
   std::string integrator = "Euler";   // Euler, RK4 or implicit
+  Eigen::Vector3d gravity{0, 0, -9.81};  // m/s^2, world frame
   std::vector<SceneMarker> markers;
   std::vector<SceneMesh> meshes;
   std::vector<SceneGeom> obstacles;  // fixed in the world, world frame

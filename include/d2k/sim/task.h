@@ -75,9 +75,14 @@ struct Task {
   double pos_thresh[3] = {0.1, 0.001, 0.001};                             // m/s
   double orientation_thresh[3] = {1, 0.1, 0.01 * 3.14159265358979 / 180};  // rad/s
   Pose origin = Pose::Identity();  // originPos, originOrientation or originHeading
+  double gravity = 9.81;       // m/s^2 along -z (the ffEvaluator's tasks are in zero g)
+  // ffEvaluator: the base is a free joint that reacts to the arm, no base-pose search, and a
+  // kinematic step moves the base so that momentum stays zero (docs/free-flyers.md)
+  bool free_flying = false;
   // evComponents
   std::string integrator = "Euler";  // from the dynamicSolver (rungeKutta4: RK4)
   SriParams sri;
+  bool free_floating_control = false;  // ffController: the SRI solves with the generalized Jacobian
   std::string sri_label;    // the sriController's label: taskParamComponentLabel names it
   double stuck_time = 0.5;  // s, sriController stuckTime: still this long = stuck
   PidParams pid;

@@ -44,7 +44,7 @@ endforeach()
 # trajectory regression tests: each bundled task's robot against its recorded golden run
 # (re-record with `d2k eval TASK CFG --record tests/golden/<task>.csv` when a change is meant)
 include(${PROJECT_SOURCE_DIR}/cmake/D2KTrajectoryTest.cmake)
-foreach(task arm_path payload_lift)
+foreach(task arm_path payload_lift free_flyer)
   d2k_add_trajectory_test(NAME trajectory.${task}
     TASK ${PROJECT_SOURCE_DIR}/tasks/${task}/eval.p
     CONFIG ${PROJECT_SOURCE_DIR}/tasks/${task}/robot.l

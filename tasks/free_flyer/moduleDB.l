@@ -1,0 +1,12 @@
+; free_flyer module database: the joints and links the pm may insert or substitute in the
+; servicing arm, with the ranges and component contexts their parameters may take (docs/operators.md).
+(
+ (inlineRevolute revoluteJointMat
+   ((var 0 3 2 0) (var 0 3 2 0) (var 0 3 2 0) (var 0.02 0.08 2 1) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) nil)
+ (offsetElbow revoluteJointMat
+   ((var 0 3 2 0) (var 0 3 2 0) (var 0 3 2 0) (var 0.02 0.08 2 1) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) nil)
+ (rightAngleJoint revoluteJointMat
+   ((var 0 3 2 0) (var 0 3 2 0) (var 0 3 2 0) (var 0.02 0.08 2 1) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) nil)
+ (hollowTube materialList1
+   ((var 0 3 2 0) (var 0.1 0.6 4 5) (var 0.04 0.07 2 1) (const 0.003 0.003 1 0)) nil)
+)

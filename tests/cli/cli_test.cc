@@ -120,6 +120,23 @@ TEST(Cli, ExportWithATaskHoldsItsScene) {
   EXPECT_EQ(vias, 5u);
 }
 
+// a free-flying task (ffEvaluator) takes robots whose base floats; its exports are in zero g
+TEST(Cli, FreeFlyerTaskRefusesAFixedBaseAndExportsZeroGravity) {
+  CommandResult r = d2k_command("eval " + src + "/tasks/free_flyer/eval.p " + src + "/tasks/arm_path/robot.l");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(src + "/tasks/arm_path/robot.l:6:2: expected a free-flying base (virtualBase) for the "
+                             "ffEvaluator of " + src + "/tasks/free_flyer/eval.p, found fixedBase"),
+            std::string::npos)
+      << r.out;
+  const fs::path xml = scratch("free_flyer.xml");
+  r = d2k_command("export " + src + "/tasks/free_flyer/robot.l --task " + src + "/tasks/free_flyer/eval.p -o " +
+                  xml.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string text = d2k::read_text_file(xml.string());
+  EXPECT_NE(text.find("gravity=\"0 0 0\""), std::string::npos);
+  EXPECT_NE(text.find("<joint name=\"m0_virtualBase_free\" type=\"free\"/>"), std::string::npos);
+}
+
 TEST(Cli, EvalPrintsEveryMetricAndChecksTrajectories) {
   const fs::path csv = scratch("arm_path.csv");
   CommandResult r = d2k_command("eval " + src + "/tasks/arm_path/eval.p " + src +

@@ -91,6 +91,30 @@ TEST(DocsAgree, TheArmPathRobotSaturatesAsTheTaskReadmeSays) {
   EXPECT_EQ(joint, "m2_offsetElbow_q");  // the shoulder
 }
 
+TEST(DocsAgree, TheFreeFlyerRobotDoesAsTheTaskReadmeSays) {
+  const auto said = numbers("tasks/README.md", R"(the spacecraft with arm_path's 6-DOF arm on top \| completes the path in ([0-9.]+) s without collision or joint-limit step, `actuatorSaturationMetric` MAX ([0-9.]+); the spacecraft drifts ([0-9.]+) cm and turns ([0-9.]+) degrees)");
+  ASSERT_EQ(said.size(), 4u);
+  const auto doc = numbers("docs/free-flyers.md", R"(Completes the path in ([0-9.]+) s, no collision or joint-limit step, `actuatorSaturationMetric` MAX ([0-9.]+); the spacecraft drifts ([0-9.]+) cm and turns ([0-9.]+) degrees)");
+  EXPECT_EQ(doc, said);
+  const test::ScratchDir tmp("docs_free_flyer");
+  const std::string trace_file = (tmp / "t.csv").string();
+  const test::CommandResult eval = test::d2k_command("eval " D2K_SOURCE_DIR "/tasks/free_flyer/eval.p " D2K_SOURCE_DIR
+                                                     "/tasks/free_flyer/robot.l --json --record " + trace_file);
+  ASSERT_EQ(eval.status, 0) << eval.out;
+  const nlohmann::json e = nlohmann::json::parse(eval.out.substr(eval.out.find('{')));
+  EXPECT_TRUE(e["completed"]);
+  EXPECT_NEAR(e["metrics"]["timeMetric"]["value"].get<double>(), said[0], 0.005);
+  EXPECT_NEAR(e["metrics"]["actuatorSaturationMetric"]["MAX"].get<double>(), said[1], 0.005);
+  EXPECT_EQ(e["metrics"]["collisionMetric"]["value"].get<double>(), 0);
+  // the base's pose at the end: the free joint's position (from 0 0 1) and quaternion
+  const Trace t = parse_csv(read_text_file(trace_file), trace_file);
+  const std::vector<double>& last = t.rows.back();
+  ASSERT_EQ(t.columns[1], "q:m0_virtualBase_free:0");
+  const double drift = std::sqrt(last[1] * last[1] + last[2] * last[2] + (last[3] - 1) * (last[3] - 1));
+  EXPECT_NEAR(100 * drift, said[2], 0.05);
+  EXPECT_NEAR(2 * std::acos(std::fabs(last[4])) * 180 / M_PI, said[3], 0.05);
+}
+
 TEST(DocsAgree, RenderHelpAsksForNoDisplayServer) {
   const test::CommandResult r = test::d2k_command("render --help");
   EXPECT_EQ(r.status, 0);

@@ -71,6 +71,12 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
                        to_mjcf(instantiate(read_configuration(cfg), db))});
   }
   exports.push_back({"arm_path_servos_keyframes.xml", servo_export_with_keyframes(db)});
+  // the free flyer as its task simulates it: a free joint, RK4, zero g
+  MjcfOptions space;
+  space.gravity.setZero();
+  space.integrator = "RK4";
+  exports.push_back({"free_flyer_zero_g.xml",
+                     to_mjcf(instantiate(read_configuration(D2K_SOURCE_DIR "/tasks/free_flyer/robot.l"), db), space)});
   for (const auto& [name, xml] : exports) {
     SCOPED_TRACE(name);
     const CompileResult r = compile_mjcf(xml);
@@ -106,6 +112,8 @@ TEST(Portability, ExportedModelsLoadAlikeInMujoco222And3) {
     EXPECT_EQ(j["nbody"].get<int>(), m->nbody);
     EXPECT_EQ(j["njnt"].get<int>(), m->njnt);
     EXPECT_EQ(j["nq"].get<int>(), m->nq);
+    EXPECT_EQ(j["nv"].get<int>(), m->nv);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(j["gravity"][c].get<double>(), m->opt.gravity[c]);
     EXPECT_EQ(j["nu"].get<int>(), m->nu);
     EXPECT_EQ(j["nsite"].get<int>(), m->nsite);
     EXPECT_EQ(j["nsensor"].get<int>(), m->nsensor);

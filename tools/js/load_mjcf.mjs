@@ -1,5 +1,5 @@
 // Loads MJCF files in MuJoCo 3.x (WebAssembly, npm mujoco-js) and prints, per file, one JSON
-// line with the counts and total mass that the 2.2.2 side is compared against.
+// line with the counts, total mass and gravity that the 2.2.2 side is compared against.
 // usage: node load_mjcf.mjs FILE.xml...   (exit 1 when a file does not load)
 import fs from 'node:fs';
 import path from 'node:path';
@@ -16,8 +16,9 @@ for (const file of process.argv.slice(2)) {
     const d = new mujoco.MjData(m);
     mujoco.mj_forward(m, d);
     console.log(JSON.stringify({
-      file, version: mujoco.mj_versionString(), nbody: m.nbody, njnt: m.njnt, nq: m.nq, nu: m.nu,
+      file, version: mujoco.mj_versionString(), nbody: m.nbody, njnt: m.njnt, nq: m.nq, nv: m.nv, nu: m.nu,
       nsite: m.nsite, nsensor: m.nsensor, nkey: m.nkey, mass: mujoco.mj_getTotalmass(m),
+      gravity: Array.from(m.opt.gravity),
     }));
     d.delete();
     m.delete();

@@ -62,7 +62,8 @@ struct Sample {
 std::vector<Sample> samples() {
   std::vector<Sample> s = {{kSource + "/tasks/arm_path/eval.p", kSource + "/tasks/arm_path/robot.l"},
                            {kSource + "/tasks/payload_lift/eval.p", kSource + "/tasks/payload_lift/robot.l"},
-                           {kSource + "/tests/data/link_path/eval.p", kSource + "/tasks/arm_path/robot.l"}};
+                           {kSource + "/tests/data/link_path/eval.p", kSource + "/tasks/arm_path/robot.l"},
+                           {kSource + "/tasks/free_flyer/eval.p", kSource + "/tasks/free_flyer/robot.l"}};
   for (const std::string& pair : split(std::getenv("D2K_CONFORMANCE_SAMPLES"))) {
     const auto eq = pair.find('=');
     s.push_back({pair.substr(0, eq), pair.substr(eq + 1)});

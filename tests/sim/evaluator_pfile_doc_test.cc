@@ -62,7 +62,8 @@ std::map<std::string, std::set<std::string>> asked(const std::vector<std::string
     SCOPED_TRACE(f);
     const PFile p = PFile::read(f);
     // a task of a plugin's evaluator (tasks/plugin_example) is the plugin's to document
-    if (p.get_string("", "evalType", "") != "pathEvaluator") continue;
+    const std::string eval_type = p.get_string("", "evalType", "");
+    if (eval_type != "pathEvaluator" && eval_type != "ffEvaluator") continue;
     EXPECT_NO_THROW(read_task(p));
     for (const std::string& ctx : p.contexts()) {
       std::string key = ctx.empty() ? "global" : "#" + ctx;
@@ -85,9 +86,9 @@ TEST(EvaluatorPfileDoc, TablesListExactlyWhatTheReadersRead) {
     if (std::filesystem::exists(task.path() / "eval.p")) files.push_back((task.path() / "eval.p").string());
   }
   const auto code = asked(files);
-  for (const char* key : {"global", "#evaluator", "#pathEvaluator", "every evComponent", "path", "relativePath",
-                          "payload", "collisionDetector", "sriController", "pidController", "DEsolver",
-                          "rungeKutta4"}) {
+  for (const char* key : {"global", "#evaluator", "#pathEvaluator", "#ffEvaluator", "every evComponent", "path",
+                          "relativePath", "payload", "collisionDetector", "sriController", "ffController",
+                          "pidController", "DEsolver", "rungeKutta4"}) {
     SCOPED_TRACE(key);
     EXPECT_TRUE(code.count(key)) << "no file exercises " << key;
     EXPECT_TRUE(doc.count(key)) << "docs/evaluator-pfile.md has no ### `" << key << "` table";

@@ -14,7 +14,7 @@ namespace {
 const std::vector<std::string>& task_files() {
   static const std::vector<std::string> files = {
       D2K_SOURCE_DIR "/tasks/arm_path/eval.p", D2K_SOURCE_DIR "/tasks/payload_lift/eval.p",
-      D2K_SOURCE_DIR "/tests/data/link_path/eval.p"};
+      D2K_SOURCE_DIR "/tests/data/link_path/eval.p", D2K_SOURCE_DIR "/tasks/free_flyer/eval.p"};
   return files;
 }
 
@@ -85,7 +85,7 @@ TEST(TaskTypes, EverySettableDeclarationCanBeSet) {
   };
   int tried = 0;
   std::vector<std::string> classes = ev_component_names();
-  classes.push_back(task.eval_type);
+  for (const std::string& e : evaluator_registry().names()) classes.push_back(e);
   for (const std::string& cls : classes) {
     for (const std::string& var : settable_variables(cls)) {
       Task t = task;
@@ -95,7 +95,8 @@ TEST(TaskTypes, EverySettableDeclarationCanBeSet) {
       ++tried;
     }
   }
-  EXPECT_EQ(tried, 28);  // pathEvaluator 8, path 4, relativePath 4, payload 7, sriController 5
+  // pathEvaluator 8, ffEvaluator 8, path 4, relativePath 4, payload 7, sriController 5, ffController 5
+  EXPECT_EQ(tried, 41);
 }
 
 // a class name no registry has is refused with the registered names and a suggestion
@@ -109,7 +110,7 @@ TEST(TaskTypes, UnknownClassSuggestsARegisteredOne) {
   const std::string bad = std::string(text).replace(text.find("\"sriController\""), 15, "\"sriControler\"");
   const std::string error = test::error_of([&] { read_task(PFile::parse(bad, "eval.p")); });
   EXPECT_NE(error.find("expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
-                       "pidController, rungeKutta4, DEsolver), found `sriControler`"),
+                       "ffController, pidController, rungeKutta4, DEsolver), found `sriControler`"),
             std::string::npos)
       << error;
   EXPECT_NE(error.find("(did you mean `sriController`?)"), std::string::npos) << error;

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "commands.h"
@@ -81,8 +82,10 @@ std::string summary(const Configuration& c) {
          " task parameters";
 }
 
-// how many top-level S-expressions text holds, counting no further than `limit`
-int top_level_forms(const std::string& text, int limit) {
+// how many top-level S-expressions text holds, counting no further than `limit`; with
+// `restart_at_line_start`, a `(` that starts a line starts a form, as readers going on after an
+// unclosed list take it
+int top_level_forms(const std::string& text, int limit, bool restart_at_line_start) {
   int forms = 0, depth = 0;
   bool in_atom = false;
   for (size_t i = 0; i < text.size() && forms < limit; ++i) {
@@ -90,21 +93,25 @@ int top_level_forms(const std::string& text, int limit) {
     if (c == ';') {
       while (i < text.size() && text[i] != '\n') ++i;
       in_atom = false;
-    } else if (c == '(') {
-      forms += depth == 0;
-      ++depth;
-      in_atom = false;
     } else if (c == ')') {
       depth = depth > 0 ? depth - 1 : 0;
       in_atom = false;
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       in_atom = false;
-    } else if (!in_atom) {
+    } else if (c == '(' || !in_atom) {
+      if (restart_at_line_start && (i == 0 || text[i - 1] == '\n')) depth = 0;
       forms += depth == 0;
-      in_atom = true;
+      if (c == '(') ++depth;
+      in_atom = c != '(';
     }
   }
   return forms;
+}
+
+// the same for a text whose lists may not close: an unclosed list counts as readers take it
+int top_level_forms(const std::string& text, int limit) {
+  const bool closed = std::count(text.begin(), text.end(), '(') <= std::count(text.begin(), text.end(), ')');
+  return top_level_forms(text, limit, !closed);
 }
 
 // a module DB entry with every `var` parameter at the end of its range (at_max) or its start
@@ -139,6 +146,8 @@ class Checker {
 
  private:
   void report(const InputError& e) {
+    // a damaged p-file definition is met again by the reader that asks for its value
+    if (!reported_.insert(e.what()).second) return;
     std::cout << std::flush;  // in order with the lines before it when both go to one place
     std::cerr << e.what() << "\n";
     ++total_;
@@ -179,29 +188,25 @@ class Checker {
     return *catalog_;
   }
 
-  // a p-file read on after syntax errors; its meaning is checked only when it parsed whole,
-  // since a malformed definition would show up again as a missing variable
-  std::optional<PFile> parsed(const std::string& path) {
+  // a p-file read on after syntax errors, which are reported; its meaning is still checked: a
+  // malformed definition, when its value is read, reports its syntax error (once) again
+  PFile parsed(const std::string& path) {
     std::vector<InputError> found;
     PFile p = PFile::read(path, found);
-    if (!clean(found)) {
-      finish(path, "");
-      return std::nullopt;
-    }
+    clean(found);
     return p;
   }
 
   // p-files: a pm (it names its evaluator), an evaluator (it has #evaluator) or any other
   void pfile(const std::string& path) {
-    const std::optional<PFile> p = parsed(path);
-    if (!p) return;
-    const auto contexts = p->contexts();
+    const PFile p = parsed(path);
+    const auto contexts = p.contexts();
     if (std::find(contexts.begin(), contexts.end(), "evaluator") != contexts.end()) {
-      evaluator(path);
+      evaluator(p);
       return;
     }
-    if (PFile(*p).has("", "evalParamFile")) {
-      pm(path);
+    if (p.has("", "evalParamFile")) {
+      pm(p);
       return;
     }
     std::string names;
@@ -219,16 +224,15 @@ class Checker {
   }
 
   // an evaluator p-file read as d2k eval reads it: classes, required variables, the files it names
-  std::optional<Task> evaluator(const std::string& path) {
+  std::optional<Task> evaluator(const PFile& p) {
+    const std::string& path = p.file();
     std::optional<Task> task;
-    const std::optional<PFile> p = parsed(path);
-    if (!p) return task;
     std::vector<InputError> found;
-    if (!step([&] { task = read_task(*p, &found); }) || !clean(found)) {
+    if (!step([&] { task = read_task(p, &found); }) || !clean(found) || per_file_[path] > 0) {
       finish(path, "");
       return std::nullopt;
     }
-    unused(*p);
+    unused(p);
     std::ostringstream what;
     what << "evaluator p-file, " << task->eval_type << ", " << (task->dynamic ? "dynamic" : "kinematic") << ": "
          << task->paths.size() << " paths in " << task->num_groups() << " groups, " << task->payloads.size()
@@ -238,11 +242,11 @@ class Checker {
   }
 
   // a pm p-file: its settings, metrics and filters, and every file it names
-  void pm(const std::string& path) {
-    const PFile p = PFile::read(path);
+  void pm(const PFile& p) {
+    const std::string& path = p.file();
     std::vector<InputError> found;
     const std::optional<PmSettings> s = read_pm_settings(p, &found);
-    if (!clean(found)) {
+    if (!clean(found) || per_file_[path] > 0) {
       // the files it names are checked only when the settings read whole
       finish(path, "");
       return;
@@ -251,7 +255,7 @@ class Checker {
     for (size_t i = 0; i < s->metrics.size(); ++i) step([&] { threshold(p, s->metrics[i], "metric" + std::to_string(i)); });
     unused(p);
     std::optional<Task> task;
-    step([&] { task = evaluator(s->eval_param_file); });
+    step([&] { task = evaluator(parsed(s->eval_param_file)); });
     if (task && static_cast<int>(task->task_params.size()) != s->num_task_params) {
       step([&] {
         throw InputError(p.value_location("", "numTaskParams"),
@@ -365,6 +369,7 @@ class Checker {
         return;
       }
       std::string what = "configuration with " + summary(c);
+      if (!each_module_builds(c, db)) return finish(path, what);
       step([&] {
         const Mechanism mech = instantiate(c, db);
         const std::vector<JointValue> pose = read_pose(path);
@@ -382,12 +387,25 @@ class Checker {
     clean(found);
     size_t with_metrics = 0, good = 0;
     for (const auto& e : pop) {
-      good += step([&] { instantiate(e.config, db); });
+      good += each_module_builds(e.config, db) && step([&] { instantiate(e.config, db); });
       with_metrics += !e.metrics.empty();
     }
-    finish(path, "population of " + std::to_string(pop.size() + found.size()) + " configurations (" +
+    // an entry with a problem is left out of what the reader returns
+    const std::string read = found.empty() ? "" : " that read";
+    finish(path, "population of " + std::to_string(pop.size()) + " configurations" + read + " (" +
                      std::to_string(with_metrics) + " with metric values), " +
-                     (good == pop.size() + found.size() ? std::string("all") : std::to_string(good)) + " instantiate");
+                     (good == pop.size() ? std::string("all") : std::to_string(good)) + " instantiate");
+  }
+
+  // every module of a design built on its own, so that each one's problem is reported (the
+  // design's own instantiation stops at its first); the design is built when they all are
+  bool each_module_builds(const Configuration& c, const ComponentDB& db) {
+    bool all = true;
+    for (Module m : c.modules) {
+      m.attachments.clear();
+      all = step([&] { instantiate(alone(m), db); }) && all;
+    }
+    return all;
   }
 
   // a joint of a saved pose is a joint of the design, within its limits
@@ -409,6 +427,7 @@ class Checker {
   bool strict_;
   std::optional<ComponentDB> catalog_;
   std::map<std::string, int> per_file_;  // problems by the file they are in
+  std::set<std::string> reported_;       // every problem once
   int total_ = 0;
 };
 

@@ -22,16 +22,18 @@ class FormReader {
  public:
   FormReader(const std::string& text, const std::string& file) : text_(text), file_(file) {}
 
-  // the next form into out; false at end of text
+  // the next form into out; false at end of text. An unclosed list that a line starting with
+  // a form follows is, with problems, reported there and read as if closed before that line
   // @throws InputError on unbalanced parentheses, deep nesting or a form over kMaxFormNodes
-  bool next(SExpr& out) {
+  bool next(SExpr& out, std::vector<InputError>* problems) {
     skip_space();
     if (pos_ >= text_.size()) return false;
     const size_t start = pos_;
     const int line = line_;
     const int column = column_;
+    std::string closing;  // what an unclosed list lacks
     if (text_[pos_] == '(') {
-      skip_list({file_, line, column});
+      closing = skip_list({file_, line, column}, problems != nullptr);
     } else if (text_[pos_] == ')') {
       advance();  // parse_sexprs words the error for a stray `)`
     } else {
@@ -39,7 +41,7 @@ class FormReader {
     }
     std::vector<SExpr> forms;
     try {
-      forms = parse_sexprs(text_.substr(start, pos_ - start), file_);
+      forms = parse_sexprs(text_.substr(start, pos_ - start) + closing, file_);
     } catch (const InputError& e) {
       SourceLocation where = e.where();
       move(where, line, column);
@@ -48,6 +50,10 @@ class FormReader {
     assert(forms.size() == 1);
     out = std::move(forms[0]);
     move_all(out, line, column);
+    if (!closing.empty()) {
+      problems->push_back(InputError({file_, line, column}, "expected `)` to close this list before line " +
+                                                                std::to_string(line_) + ", found end of file"));
+    }
     return true;
   }
 
@@ -83,12 +89,18 @@ class FormReader {
       advance();
     }
   }
-  // to just past the `)` matching the `(` at pos_, or to the end of an unclosed list
-  void skip_list(const SourceLocation& where) {
+  // to just past the `)` matching the `(` at pos_, or to the end of an unclosed list; with
+  // `recover`, an unclosed list ends before the first line inside it that starts with a list or
+  // an atom (the forms of a file start their lines), and the `)`s it lacks are returned
+  std::string skip_list(const SourceLocation& where, bool recover) {
     size_t depth = 0;
     size_t nodes = 0;
+    Mark restart;  // the first line inside the list that starts with a form, and the depth there
     while (pos_ < text_.size()) {
       char c = text_[pos_];
+      if (depth > 0 && column_ == 1 && c != ')' && !at_space() && c != ';' && !restart.pos) {
+        restart = {pos_, line_, column_, depth};
+      }
       if (c == '(') {
         ++depth;
         ++nodes;
@@ -108,7 +120,13 @@ class FormReader {
       throw InputError(where, "expected at most " + std::to_string(kMaxFormNodes) +
                                   " atoms and lists in one top-level form, found more");
     }
+    if (depth == 0 || !recover || !restart.pos) return "";
+    pos_ = restart.pos;
+    line_ = restart.line;
+    column_ = restart.column;
+    return std::string(restart.depth, ')');
   }
+
   // from a location inside a form's text to the same place in the whole text
   static void move(SourceLocation& where, int line, int column) {
     if (where.line == 1) where.column += column - 1;
@@ -118,6 +136,14 @@ class FormReader {
     move(e.where, line, column);
     for (SExpr& item : e.items) move_all(item, line, column);
   }
+
+  // a place in a list to go back to
+  struct Mark {
+    size_t pos = 0;  // 0: none (a list inside a form is never at the text's start)
+    int line = 0;
+    int column = 0;
+    size_t depth = 0;  // of the lists open there
+  };
 
   const std::string& text_;
   const std::string& file_;
@@ -509,7 +535,7 @@ namespace {
 bool next_form(FormReader& reader, SExpr& form, std::vector<InputError>* problems) {
   while (true) {
     try {
-      return reader.next(form);
+      return reader.next(form, problems);
     } catch (const InputError& e) {
       if (!problems) throw;
       problems->push_back(e);

@@ -215,7 +215,24 @@ class PFile::Parser {
              : type.text == "double" ? Type::Double
              : type.text == "char" ? Type::Char
                                    : Type::Enum;
-    const std::string declared = type.text + " " + d2k::quoted(name.text);
+    try {
+      rest_of_definition(type.text, name, v);
+    } catch (const InputError& e) {
+      if (problems_) keep_damaged(std::move(v), e);
+      throw;
+    }
+    add(std::move(v), name);
+    // a value followed by no `;` is still the value: only the `;` is reported
+    const Token& semi = lex_.peek();
+    if (semi.kind != TokenKind::Symbol || semi.text != ";") {
+      lex_.fail(semi, "`;` after the value of " + d2k::quoted(name.text));
+    }
+    lex_.next();
+  }
+
+  // from the name on: an optional char[] size, `=` and the value
+  void rest_of_definition(const std::string& type_word, const Token& name, Variable& v) {
+    const std::string declared = type_word + " " + d2k::quoted(name.text);
     int size = 0;  // declared char[] size; 0 when written []
     if (v.type == Type::Char && lex_.accept_symbol('[')) {
       v.type = Type::CharArray;
@@ -233,12 +250,16 @@ class PFile::Parser {
     }
     lex_.next();
     value(lex_.next(), v, size);
-    const Token& semi = lex_.peek();
-    if (semi.kind != TokenKind::Symbol || semi.text != ";") {
-      lex_.fail(semi, "`;` after the value of " + d2k::quoted(name.text));
-    }
-    lex_.next();
-    add(std::move(v), name);
+  }
+
+  // a definition that did not parse, kept so that reading its value reports its error again
+  // instead of calling it missing; nothing is kept when the name is taken or the file is full
+  void keep_damaged(Variable v, const InputError& e) {
+    Context& c = out_.contexts_[v.context];
+    if (c.vars.count(v.name) || out_.contexts_.size() - 1 + out_.variables_.size() >= kMaxPFileEntries) return;
+    v.damage = e;
+    c.vars.emplace(v.name, out_.variables_.size());
+    out_.variables_.push_back(std::move(v));
   }
 
   // the SIZE of char NAME[SIZE]: a positive int
@@ -391,6 +412,13 @@ std::vector<std::string> PFile::asked(const std::string& ctx) const {
 }
 
 const PFile::Variable* PFile::find(const std::string& ctx, const std::string& name) const {
+  const Variable* v = lookup(ctx, name);
+  // the problem the file has here is its syntax, already reported: the same error, once more
+  if (v && v->damage) throw *v->damage;
+  return v;
+}
+
+const PFile::Variable* PFile::lookup(const std::string& ctx, const std::string& name) const {
   // what the readers ask for is what the file may hold: the names "did you mean" offers
   std::vector<std::string>& asked = asked_[ctx];
   if (std::find(asked.begin(), asked.end(), name) == asked.end()) asked.push_back(name);
@@ -418,7 +446,7 @@ SourceLocation PFile::value_location(const std::string& ctx, const std::string& 
 }
 
 bool PFile::has(const std::string& ctx, const std::string& name) const {
-  return find(ctx, name) != nullptr || find_override(ctx, name) != nullptr;
+  return lookup(ctx, name) != nullptr || find_override(ctx, name) != nullptr;
 }
 
 SourceLocation PFile::context_location(const std::string& ctx) const {
@@ -623,7 +651,7 @@ void PFile::set_override(const std::string& ctx, const std::string& name, double
 std::vector<PFile::Unused> PFile::unused_variables() const {
   std::vector<Unused> out;
   for (const Variable& v : variables_) {
-    if (v.used) continue;
+    if (v.used || v.damage) continue;
     Unused u;
     u.where = at(v.line, v.column);
     u.name = v.name;

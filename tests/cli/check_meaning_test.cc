@@ -184,7 +184,7 @@ TEST(CheckMeaning, APFileReportsEverySyntaxError) {
       ":3:12: expected a number for double `b`, found malformed number `1.2.3`",
       ":6:9: expected a name, number, string or punctuation, found character `@`",
       ":8:7: expected a variable name after `float`, found `=`",
-      ": 4 problems",
+      ": 4 problems (p-file with 2 contexts: (global) #ctx)",
   };
   EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
 }
@@ -251,7 +251,7 @@ TEST(CheckMeaning, DesignsAndCatalogsReportEveryProblem) {
       ":5:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
       "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
       "palletFork), found `simpleTol` (did you mean `simpleTool`?)" + kPluginNote,
-      ": 3 problems (population of 4 configurations (1 with metric values), 1 instantiate)",
+      ": 3 problems (population of 3 configurations that read (1 with metric values), 1 instantiate)",
   };
   EXPECT_EQ(lines_about(r.out, pop), expected) << r.out;
 
@@ -312,6 +312,69 @@ TEST(CheckMeaning, APmFileReportsEveryMetricsProblem) {
       ": 2 problems",
   };
   EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// an evaluator with syntax errors is still checked for meaning: a definition that did not
+// parse is reported once, where it is, not again as missing, and the other components' problems
+// are found too
+TEST(CheckMeaning, AnEvaluatorWithSyntaxErrorsIsStillCheckedForMeaning) {
+  std::string eval = d2k::read_text_file(src + "/tasks/arm_path/eval.p");
+  eval = replaced(eval, "int numBasePoses = 1;", "int numBasePoses = 1");
+  eval = replaced(eval, "double vel = 0.4;", "double vel = 0.4.1;");
+  eval = replaced(eval, "\"collisionDetector\"", "\"colisionDetector\"");
+  fs::copy_file(src + "/tasks/arm_path/path.txt", scratch() / "path.txt", fs::copy_options::overwrite_existing);
+  const std::string file = write("syntax_eval.p", eval);
+  const CommandResult r = d2k_command("check " + file);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":15:1: expected `;` after the value of `numBasePoses`, found identifier `int`",
+      ":39:14: expected a number for double `vel`, found malformed number `0.4.1`",
+      ":50:16: expected an evComponent class (path, relativePath, payload, collisionDetector, sriController, "
+      "pidController, rungeKutta4, DEsolver), found `colisionDetector` (did you mean `collisionDetector`?)" +
+          kPluginNote,
+      ": 3 problems",
+  };
+  EXPECT_EQ(lines_about(r.out, file), expected) << r.out;
+}
+
+// a list left open is closed before the next line that starts with `(`: the rest of the file
+// stays in step (the same entry's task parameters and metrics, the next entries), and the
+// problems of the entries after it are found
+TEST(CheckMeaning, AnUnclosedListHidesNothingAfterIt) {
+  const std::string base = "((fixedBase nil ((0 1 0 const inherit 0)))\n";
+  const std::string pop = write("unclosed_pop.l", base + " (simpleTool ((var 0.05 0.2 2 0)) nil)\nnil\n(metrics 1)\n" +
+                                                      base + " (simpleTol ((var 0.05 0.2 2 0)) nil))\nnil\n");
+  const CommandResult r = d2k_command("check " + pop);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> expected = {
+      ":1:1: expected `)` to close this list before line 3, found end of file",
+      ":6:2: expected a module type (fixedBase, virtualBase, simpleRoverBase, rightAngleJoint, inlineRevolute, "
+      "offsetElbow, scaraElbow, prismaticTube, hollowTube, squarePrism, elbowLink2, virtualLink, simpleTool, "
+      "palletFork), found `simpleTol` (did you mean `simpleTool`?)" + kPluginNote,
+      ": 2 problems (population of 2 configurations that read (1 with metric values), 1 instantiate)",
+  };
+  EXPECT_EQ(lines_about(r.out, pop), expected) << r.out;
+}
+
+// every module of one design is built on its own, so that two bad modules are two problems
+TEST(CheckMeaning, EveryModuleOfADesignIsChecked) {
+  std::string robot = d2k::read_text_file(src + "/tasks/arm_path/robot.l");
+  // the walls of the first inlineRevolute and of the offsetElbow after it thicker than their radius
+  for (int k = 0; k < 2; ++k) {
+    robot = replaced(robot, "(const 0.06 0.06 1 0) (const 0.003 0.003 1 0))", "(const 0.06 0.06 1 0) (const 0.3 0.3 1 0))");
+  }
+  const std::string file = write("two_bad_modules.l", robot);
+  const CommandResult r = d2k_command("check " + file);
+  EXPECT_EQ(r.status, 2) << r.out;
+  const std::vector<std::string> lines = lines_about(r.out, file);
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  EXPECT_EQ(lines[0], ":7:2: expected a wallThickness of inlineRevolute at most its outer radius (outerDiameter / 2 = 0.03 m), found 0.3 m");
+  EXPECT_EQ(lines[1], ":11:2: expected a wallThickness of offsetElbow at most its outer radius (outerDiameter / 2 = 0.03 m), found 0.3 m");
+  EXPECT_EQ(lines[2].substr(0, 12), ": 2 problems") << lines[2];
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -141,6 +142,8 @@ class PFile {
     int value_line = 0;  // where the value is, counting from 1
     int value_column = 0;
     mutable bool used = false;  // a lookup has asked for it
+    // a definition that did not parse (a file read on after errors): lookups throw its error
+    std::optional<InputError> damage;
   };
 
   struct Context {
@@ -156,6 +159,8 @@ class PFile {
   static PFile parse_text(const std::string& text, const std::string& file, std::vector<InputError>* problems);
 
   // the variable, or nullptr; marks it as read
+  const Variable* lookup(const std::string& ctx, const std::string& name) const;
+  // the same, throwing the syntax error of a damaged definition
   const Variable* find(const std::string& ctx, const std::string& name) const;
   // the override, or nullptr
   const double* find_override(const std::string& ctx, const std::string& name) const;

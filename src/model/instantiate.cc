@@ -140,13 +140,22 @@ class Builder {
 
   Pose world_of(int body) const { return body < 0 ? Pose::Identity() : world_[body]; }
 
+  // one module instance being placed: its geometry, where it sits and the body of each part
+  struct Placed {
+    const Module& module;
+    const ModuleGeometry& geometry;
+    int instance;
+    std::string prefix;          // of its bodies', joints' and shapes' names
+    Pose world;                  // the module frame in the world
+    std::vector<int> body_of;    // per part; -1: the world, -2: not reached
+  };
+
   void visit(const Pending& p, std::vector<Pending>& stack) {
-    if (static_cast<int>(mech_.instances.size()) >= kMaxModuleInstances) {
-      throw InputError(config_.modules[p.module].where,
-                       "expected at most " + std::to_string(kMaxModuleInstances) +
-                           " module instances after duplicating shared subgraphs, found more");
-    }
     const Module& m = config_.modules[p.module];
+    if (static_cast<int>(mech_.instances.size()) >= kMaxModuleInstances) {
+      throw InputError(m.where, "expected at most " + std::to_string(kMaxModuleInstances) +
+                                    " module instances after duplicating shared subgraphs, found more");
+    }
     const ModuleType& type = module_type_of(m);
     const ModuleGeometry g = build(m, type, p.mirrored);
     const int inst = static_cast<int>(mech_.instances.size());
@@ -155,23 +164,28 @@ class Builder {
                                "m" + std::to_string(p.module) + (copies ? "_" + std::to_string(copies) : ""),
                                p.mirrored, p.parent_instance});
     mech_.num_dofs += type.num_dofs;
-    const std::string prefix = mech_.instances[inst].label + "_" + m.type;
-
     if (p.incoming >= static_cast<int>(g.connectors.size())) {
       throw InputError(m.where, "expected a connector id of " + m.type + " in 0.." +
                                     std::to_string(g.connectors.size() - 1) + ", found " + std::to_string(p.incoming));
     }
-    const int root = p.incoming >= 0 ? g.connectors[p.incoming].part : 0;
-    const Pose module_world =
-        p.incoming >= 0 ? p.world_connector * g.connectors[p.incoming].frame.inverse() : p.world_connector;
+    Placed placed{m, g, inst, mech_.instances[inst].label + "_" + m.type,
+                  p.incoming >= 0 ? p.world_connector * g.connectors[p.incoming].frame.inverse() : p.world_connector,
+                  std::vector<int>(g.parts.size(), -2)};
+    add_bodies(p, placed);
+    add_part_contents(placed);
+    push_children(p, placed, stack);
+  }
 
-    // bodies: the root part is rigid with the incoming connector's body (or starts the
-    // mechanism); every joint leads to a new body
-    std::vector<int> body_of(g.parts.size(), -2);
+  // the root part is rigid with the incoming connector's body (or starts the mechanism); every
+  // joint leads to a new body
+  void add_bodies(const Pending& p, Placed& at) {
+    const ModuleGeometry& g = at.geometry;
+    const int root = p.incoming >= 0 ? g.connectors[p.incoming].part : 0;
     const Part& rp = g.parts[root];
     const bool root_is_world = p.parent_instance < 0 && rp.shapes.empty() && rp.mass.mass == 0;
-    body_of[root] = p.parent_instance >= 0 || root_is_world ? p.body
-                                                            : add_body(prefix + "_" + rp.name, -1, module_world * rp.pose, inst);
+    at.body_of[root] = p.parent_instance >= 0 || root_is_world
+                           ? p.body
+                           : add_body(at.prefix + "_" + rp.name, -1, at.world * rp.pose, at.instance);
     std::vector<int> queue{root};
     for (size_t qi = 0; qi < queue.size(); ++qi) {
       const int part = queue[qi];
@@ -179,71 +193,81 @@ class Builder {
         const bool forward = j.parent_part == part, backward = j.child_part == part;
         if (!forward && !backward) continue;
         const int other = forward ? j.child_part : j.parent_part;
-        if (body_of[other] != -2) continue;
-        if (j.kind == Joint::Kind::Free && (!forward || body_of[part] != -1)) {
-          throw std::logic_error(m.type + ": a free joint must join the world to the base body");
+        if (at.body_of[other] != -2) continue;
+        if (j.kind == Joint::Kind::Free && (!forward || at.body_of[part] != -1)) {
+          throw std::logic_error(at.module.type + ": a free joint must join the world to the base body");
         }
-        const Pose world = module_world * g.parts[other].pose;
-        const int b = add_body(prefix + "_" + g.parts[other].name, body_of[part], world, inst);
-        body_of[other] = b;
-        BodyJoint bj;
-        bj.kind = j.kind;
-        bj.name = prefix + "_" + j.name;
-        const Eigen::Matrix3d to_body = world.linear().transpose() * module_world.linear();
-        bj.axis = (forward ? 1.0 : -1.0) * (to_body * j.axis).normalized();
-        bj.pos = world.inverse() * (module_world * j.point);
-        bj.lower = j.lower;
-        bj.upper = j.upper;
-        bj.initial = j.initial;
-        bj.damping = j.damping;
-        bj.actuator = j.actuator;
-        bj.instance = inst;
-        mech_.bodies[b].joints.push_back(bj);
+        const Pose world = at.world * g.parts[other].pose;
+        const int b = add_body(at.prefix + "_" + g.parts[other].name, at.body_of[part], world, at.instance);
+        at.body_of[other] = b;
+        mech_.bodies[b].joints.push_back(body_joint(j, forward, world, at));
         queue.push_back(other);
       }
     }
-    if (queue.size() != g.parts.size()) throw std::logic_error(m.type + " has parts no joint reaches");
+    if (queue.size() != g.parts.size()) throw std::logic_error(at.module.type + " has parts no joint reaches");
+  }
 
-    // shapes, masses and tool points go to their part's body
+  // a module joint in the frame of the body it moves (`world`), pointing away from the root
+  static BodyJoint body_joint(const Joint& j, bool forward, const Pose& world, const Placed& at) {
+    BodyJoint bj;
+    bj.kind = j.kind;
+    bj.name = at.prefix + "_" + j.name;
+    const Eigen::Matrix3d to_body = world.linear().transpose() * at.world.linear();
+    bj.axis = (forward ? 1.0 : -1.0) * (to_body * j.axis).normalized();
+    bj.pos = world.inverse() * (at.world * j.point);
+    bj.lower = j.lower;
+    bj.upper = j.upper;
+    bj.initial = j.initial;
+    bj.damping = j.damping;
+    bj.actuator = j.actuator;
+    bj.instance = at.instance;
+    return bj;
+  }
+
+  // shapes, masses, beams and tool points go to their part's body
+  void add_part_contents(const Placed& at) {
+    const ModuleGeometry& g = at.geometry;
     for (size_t k = 0; k < g.parts.size(); ++k) {
       const Part& part = g.parts[k];
-      if (body_of[k] < 0) continue;  // parts fixed to the world carry nothing
-      Body& body = mech_.bodies[body_of[k]];
-      const Pose body_part = world_of(body_of[k]).inverse() * module_world * part.pose;
+      if (at.body_of[k] < 0) continue;  // parts fixed to the world carry nothing
+      Body& body = mech_.bodies[at.body_of[k]];
+      const Pose body_part = world_of(at.body_of[k]).inverse() * at.world * part.pose;
       body.mass = combine(body.mass, transformed(part.mass, body_part));
       for (size_t s = 0; s < part.shapes.size(); ++s) {
         Shape shape = part.shapes[s];
         shape.pose = body_part * shape.pose;
-        body.shapes.push_back({prefix + "_" + part.name + "_" + std::to_string(s), shape, inst});
+        body.shapes.push_back({at.prefix + "_" + part.name + "_" + std::to_string(s), shape, at.instance});
       }
     }
     for (const auto& beam : g.beams) {
-      const int b = body_of[beam.part];
+      const int b = at.body_of[beam.part];
       if (b < 0) continue;
-      const Pose to_body = world_of(b).inverse() * module_world;
+      const Pose to_body = world_of(b).inverse() * at.world;
       BodyBeam bb{b, to_body * beam.a, to_body * beam.b, beam.youngs_modulus, beam.second_moment, beam.mass_per_length};
       // the cantilever's root is the end nearer the body's origin (its joint side)
       if (bb.b.norm() < bb.a.norm()) std::swap(bb.a, bb.b);
       mech_.beams.push_back(bb);
     }
     for (const auto& t : g.tools) {
-      const int b = body_of[t.part];
+      const int b = at.body_of[t.part];
       Body& body = mech_.bodies[b];
-      const Pose tcp = world_of(b).inverse() * module_world * g.parts[t.part].pose * t.frame;
-      body.sites.push_back({"tcp" + std::to_string(mech_.end_effectors.size()) + "_" + prefix, tcp});
-      mech_.end_effectors.push_back({b, static_cast<int>(body.sites.size()) - 1, inst, {}});
+      const Pose tcp = world_of(b).inverse() * at.world * g.parts[t.part].pose * t.frame;
+      body.sites.push_back({"tcp" + std::to_string(mech_.end_effectors.size()) + "_" + at.prefix, tcp});
+      mech_.end_effectors.push_back({b, static_cast<int>(body.sites.size()) - 1, at.instance, {}});
     }
+  }
 
-    // children, pushed in reverse so they are visited in attachment order
-    for (auto it = m.attachments.rbegin(); it != m.attachments.rend(); ++it) {
+  // children, pushed in reverse so they are visited in attachment order
+  static void push_children(const Pending& p, const Placed& at, std::vector<Pending>& stack) {
+    for (auto it = at.module.attachments.rbegin(); it != at.module.attachments.rend(); ++it) {
       const Attachment& a = *it;
-      const Connector& c = g.connectors[a.parent_connector];
-      const Pose world_conn = module_world * c.frame;
+      const Connector& c = at.geometry.connectors[a.parent_connector];
+      const Pose world_conn = at.world * c.frame;
       const bool child_mirrored = a.handedness == Handedness::Inherit ? p.mirrored : a.handedness == Handedness::Right;
       // S Rz(t) Rx(180) S = Rz(-t) Rx(180): a mirrored child turns the other way, so that it is
       // the reflection of the unmirrored one through the parent connector's x-z plane
       const double twist = child_mirrored ? -a.twist.value() : a.twist.value();
-      stack.push_back({a.child_module, inst, body_of[c.part], world_conn * mating(twist), a.child_connector,
+      stack.push_back({a.child_module, at.instance, at.body_of[c.part], world_conn * mating(twist), a.child_connector,
                        child_mirrored});
     }
   }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include <unistd.h>
 
@@ -146,19 +147,8 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[i] + (pos - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
-std::string metric_plot(const Run& r, size_t m) {
-  const MetricColumn& mc = r.metrics[m];
-  const ShownRange range = shown_range(r, m);
-  Plot p;
-  p.title = mc.column + " over the run";
-  p.width = 640;
-  p.x = axis("evaluation", "");
-  p.x.lo = 0;
-  p.y = mc.axis();
-  p.y.lo = range.lo;
-  p.y.hi = range.hi;
-
-  // every successful evaluation
+// every successful evaluation of metric m
+PlotSeries evaluations_series(const Run& r, size_t m, const ShownRange& range) {
   PlotSeries all = series("evaluations", PlotMark::Dots, kFaint);
   all.size = 1.6;
   all.opacity = 0.45;
@@ -167,8 +157,11 @@ std::string metric_plot(const Run& r, size_t m) {
     all.x.push_back(static_cast<double>(row.index));
     all.y.push_back(range.clip(row.metrics[m]));
   }
+  return all;
+}
 
-  // spread of the last popSize evaluations: 10-90 % band and median
+// spread of the last popSize evaluations: the 10-90 % band and the median
+std::pair<PlotSeries, PlotSeries> spread_series(const Run& r, size_t m, const ShownRange& range) {
   PlotSeries band = series("last popSize: 10\u201390 %", PlotMark::Band, kPalette[0]);
   PlotSeries median = series("median", PlotMark::Line, kPalette[0]);
   band.opacity = 0.22;
@@ -190,8 +183,12 @@ std::string metric_plot(const Run& r, size_t m) {
     median.x.push_back(x);
     median.y.push_back(quantile(v, 0.5));
   }
+  return {band, median};
+}
 
-  // best feasible so far
+// the best feasible value so far, held to the end of the run
+PlotSeries best_series(const Run& r, size_t m, const ShownRange& range) {
+  const MetricColumn& mc = r.metrics[m];
   PlotSeries best = series(std::string("best feasible (") + (mc.higher_better() ? "higher" : "lower") + " is better)",
                            PlotMark::Steps, kPalette[2]);
   best.size = 2.2;
@@ -209,9 +206,23 @@ std::string metric_plot(const Run& r, size_t m) {
     best.x.push_back(static_cast<double>(r.log.rows.back().index));
     best.y.push_back(best.y.back());
   }
+  return best;
+}
 
-  p.series = {all, band, median, best};
-  if (mc.spec.op != Comparison::Nop && n > 0) {
+std::string metric_plot(const Run& r, size_t m) {
+  const MetricColumn& mc = r.metrics[m];
+  const ShownRange range = shown_range(r, m);
+  Plot p;
+  p.title = mc.column + " over the run";
+  p.width = 640;
+  p.x = axis("evaluation", "");
+  p.x.lo = 0;
+  p.y = mc.axis();
+  p.y.lo = range.lo;
+  p.y.hi = range.hi;
+  const auto [band, median] = spread_series(r, m, range);
+  p.series = {evaluations_series(r, m, range), band, median, best_series(r, m, range)};
+  if (mc.spec.op != Comparison::Nop && !r.log.rows.empty()) {
     PlotSeries req = series("requirement " + mc.requirement(), PlotMark::Line, "#333");
     req.dashed = true;
     req.size = 1.2;

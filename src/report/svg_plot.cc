@@ -82,6 +82,37 @@ std::vector<std::pair<size_t, size_t>> finite_runs(const PlotSeries& s) {
   return runs;
 }
 
+// each label at the first corner beside its point where it overlaps no earlier label,
+// preferring the side away from the right edge; the first corner when all overlap
+std::string point_labels_svg(const PlotSeries& s, const Scale& sx, const Scale& sy) {
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::string out = "<g class=\"point-label\" font-size=\"10\" fill=\"#333\">";
+  std::vector<Box> placed;
+  const size_t n = std::min(s.x.size(), s.y.size());
+  for (size_t i = 0; i < n && i < s.labels.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || s.labels[i].empty()) continue;
+    const double px = sx(s.x[i]), py = sy(s.y[i]), w = 6.0 * static_cast<double>(s.labels[i].size()), h = 10;
+    const bool right_first = px + s.size + 2 + w < sx.p1;
+    Box best{};
+    bool found = false;
+    for (int k = 0; k < 4 && !found; ++k) {
+      const bool right = (k < 2) == right_first, above = k % 2 == 0;
+      const double x0 = right ? px + s.size + 2 : px - s.size - 2 - w;
+      const double y1 = above ? py - s.size - 1 : py + s.size + 1 + h;
+      const Box b{x0, y1 - h, x0 + w, y1};
+      found = std::none_of(placed.begin(), placed.end(), [&](const Box& o) {
+        return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
+      });
+      if (found || k == 0) best = b;
+    }
+    placed.push_back(best);
+    out += "<text x=\"" + num(best.x0) + "\" y=\"" + num(best.y1) + "\">" + html_escape(s.labels[i]) + "</text>";
+  }
+  return out + "</g>";
+}
+
 std::string series_svg(const PlotSeries& s, const Scale& sx, const Scale& sy) {
   std::string out;
   const std::string color = html_escape(s.color);
@@ -94,35 +125,7 @@ std::string series_svg(const PlotSeries& s, const Scale& sx, const Scale& sy) {
       out += "<circle cx=\"" + num(sx(s.x[i])) + "\" cy=\"" + num(sy(s.y[i])) + "\" r=\"" + num(s.size) + "\"/>";
     }
     out += "</g>";
-    if (!s.labels.empty()) {
-      out += "<g class=\"point-label\" font-size=\"10\" fill=\"#333\">";
-      // each label at the first corner beside its point where it overlaps no earlier label,
-      // preferring the side away from the right edge; the first corner when all overlap
-      struct Box {
-        double x0, y0, x1, y1;
-      };
-      std::vector<Box> placed;
-      for (size_t i = 0; i < n && i < s.labels.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || s.labels[i].empty()) continue;
-        const double px = sx(s.x[i]), py = sy(s.y[i]), w = 6.0 * static_cast<double>(s.labels[i].size()), h = 10;
-        const bool right_first = px + s.size + 2 + w < sx.p1;
-        Box best{};
-        bool found = false;
-        for (int k = 0; k < 4 && !found; ++k) {
-          const bool right = (k < 2) == right_first, above = k % 2 == 0;
-          const double x0 = right ? px + s.size + 2 : px - s.size - 2 - w;
-          const double y1 = above ? py - s.size - 1 : py + s.size + 1 + h;
-          const Box b{x0, y1 - h, x0 + w, y1};
-          found = std::none_of(placed.begin(), placed.end(), [&](const Box& o) {
-            return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
-          });
-          if (found || k == 0) best = b;
-        }
-        placed.push_back(best);
-        out += "<text x=\"" + num(best.x0) + "\" y=\"" + num(best.y1) + "\">" + html_escape(s.labels[i]) + "</text>";
-      }
-      out += "</g>";
-    }
+    if (!s.labels.empty()) out += point_labels_svg(s, sx, sy);
     return out;
   }
   for (const auto& [a, b] : finite_runs(s)) {
@@ -203,6 +206,33 @@ std::string format_tick(double value, double step) {
 
 std::string axis_title(const PlotAxis& a) { return a.unit.empty() ? a.label : a.label + " [" + a.unit + "]"; }
 
+namespace {
+
+// the grid lines and the ticks with their values
+std::string grid_svg(const std::vector<double>& tx, const std::vector<double>& ty, const Scale& sx, const Scale& sy,
+                     double top, double w, double h) {
+  const double step_x = tx[1] - tx[0], step_y = ty[1] - ty[0];
+  std::string out = "<g class=\"grid\" stroke=\"#e4e4e4\" stroke-width=\"1\">";
+  for (double t : tx) out += "<line x1=\"" + num(sx(t)) + "\" y1=\"" + num(top) + "\" x2=\"" + num(sx(t)) + "\" y2=\"" + num(h - kBottom) + "\"/>";
+  for (double t : ty) out += "<line x1=\"" + num(kLeft) + "\" y1=\"" + num(sy(t)) + "\" x2=\"" + num(w - kRight) + "\" y2=\"" + num(sy(t)) + "\"/>";
+  out += "</g><g class=\"ticks\" font-size=\"11\" fill=\"#333\">";
+  for (double t : tx) {
+    out += "<line x1=\"" + num(sx(t)) + "\" y1=\"" + num(h - kBottom) + "\" x2=\"" + num(sx(t)) + "\" y2=\"" +
+           num(h - kBottom + 5) + "\" stroke=\"#333\"/>";
+    out += "<text x=\"" + num(sx(t)) + "\" y=\"" + num(h - kBottom + 17) + "\" text-anchor=\"middle\">" +
+           format_tick(t, step_x) + "</text>";
+  }
+  for (double t : ty) {
+    out += "<line x1=\"" + num(kLeft - 5) + "\" y1=\"" + num(sy(t)) + "\" x2=\"" + num(kLeft) + "\" y2=\"" + num(sy(t)) +
+           "\" stroke=\"#333\"/>";
+    out += "<text x=\"" + num(kLeft - 8) + "\" y=\"" + num(sy(t) + 4) + "\" text-anchor=\"end\">" +
+           format_tick(t, step_y) + "</text>";
+  }
+  return out + "</g>";
+}
+
+}  // namespace
+
 std::string plot_svg(const Plot& p) {
   // data ranges over every series and marker
   Range rx, ry;
@@ -234,25 +264,7 @@ std::string plot_svg(const Plot& p) {
   out += "<text class=\"title\" x=\"" + num(kLeft) + "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">" +
          html_escape(p.title) + "</text>";
 
-  // grid and ticks
-  const double step_x = tx[1] - tx[0], step_y = ty[1] - ty[0];
-  out += "<g class=\"grid\" stroke=\"#e4e4e4\" stroke-width=\"1\">";
-  for (double t : tx) out += "<line x1=\"" + num(sx(t)) + "\" y1=\"" + num(top) + "\" x2=\"" + num(sx(t)) + "\" y2=\"" + num(h - kBottom) + "\"/>";
-  for (double t : ty) out += "<line x1=\"" + num(kLeft) + "\" y1=\"" + num(sy(t)) + "\" x2=\"" + num(w - kRight) + "\" y2=\"" + num(sy(t)) + "\"/>";
-  out += "</g><g class=\"ticks\" font-size=\"11\" fill=\"#333\">";
-  for (double t : tx) {
-    out += "<line x1=\"" + num(sx(t)) + "\" y1=\"" + num(h - kBottom) + "\" x2=\"" + num(sx(t)) + "\" y2=\"" +
-           num(h - kBottom + 5) + "\" stroke=\"#333\"/>";
-    out += "<text x=\"" + num(sx(t)) + "\" y=\"" + num(h - kBottom + 17) + "\" text-anchor=\"middle\">" +
-           format_tick(t, step_x) + "</text>";
-  }
-  for (double t : ty) {
-    out += "<line x1=\"" + num(kLeft - 5) + "\" y1=\"" + num(sy(t)) + "\" x2=\"" + num(kLeft) + "\" y2=\"" + num(sy(t)) +
-           "\" stroke=\"#333\"/>";
-    out += "<text x=\"" + num(kLeft - 8) + "\" y=\"" + num(sy(t) + 4) + "\" text-anchor=\"end\">" +
-           format_tick(t, step_y) + "</text>";
-  }
-  out += "</g>";
+  out += grid_svg(tx, ty, sx, sy, top, w, h);
 
   // data, then markers over it, then the frame
   for (const auto& s : p.series) out += series_svg(s, sx, sy);

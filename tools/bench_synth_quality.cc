@@ -4,7 +4,7 @@
 // filters and kernel; then how many seeds found one, the medians (a seed that found none counts
 // as the whole budget), and the ratio GA / random search.
 // usage: bench_synth_quality [PM.p] [BUDGET] [SEEDS] [THREADS] [ga|random|both]
-//   (defaults: tasks/arm_path/pm.p, the p-file's own budget, 20, 2, both)
+//   SEEDS is N (seeds 1..N) or A..B (defaults: tasks/arm_path/pm.p, the p-file's own budget, 20, 2, both)
 #include <unistd.h>
 
 #include <algorithm>
@@ -56,16 +56,21 @@ double median(std::vector<std::int64_t> v) {
 int main(int argc, char** argv) try {
   const std::string pm = argc > 1 ? argv[1] : D2K_DATA_DIR "/tasks/arm_path/pm.p";
   const int budget = argc > 2 ? std::atoi(argv[2]) : 0;
-  const int seeds = argc > 3 ? std::atoi(argv[3]) : 20;
+  // SEEDS: N for seeds 1..N, or A..B (a second set of seeds checks a change measured on the first)
+  const std::string seed_arg = argc > 3 ? argv[3] : "20";
+  const size_t dots = seed_arg.find("..");
+  const int first_seed = dots == std::string::npos ? 1 : std::atoi(seed_arg.c_str());
+  const int last_seed = std::atoi(seed_arg.c_str() + (dots == std::string::npos ? 0 : dots + 2));
+  const int seeds = last_seed - first_seed + 1;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
   const std::string which = argc > 5 ? argv[5] : "both";
   const bool ga = which != "random", random = which != "ga";
-  std::printf("pm file %s, budget %s, seeds 1..%d, %d threads\n", pm.c_str(),
-              budget > 0 ? std::to_string(budget).c_str() : "of the p-file", seeds, threads);
+  std::printf("pm file %s, budget %s, seeds %d..%d, %d threads\n", pm.c_str(),
+              budget > 0 ? std::to_string(budget).c_str() : "of the p-file", first_seed, last_seed, threads);
   std::vector<std::int64_t> ga_first, random_first;
   int ga_found = 0, random_found = 0;
   double ga_seconds = 0, random_seconds = 0;
-  for (int seed = 1; seed <= seeds; ++seed) {
+  for (int seed = first_seed; seed <= last_seed; ++seed) {
     std::printf("seed %2d:", seed);
     if (ga) {
       const Outcome o = run(pm, threads, seed, false, budget);

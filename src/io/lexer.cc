@@ -107,58 +107,16 @@ Token Lexer::scan() {
   t.where = here();
   if (pos_ >= text_.size()) return t;  // End
   const size_t start = pos_;
-  char c = text_[pos_];
-  auto take = [this] {
-    ++pos_;
-    ++column_;
-  };
+  const char c = text_[pos_];
   if (is_ident_start(c)) {
     while (pos_ < text_.size() && is_ident_char(text_[pos_])) take();
     t.kind = TokenKind::Identifier;
     t.text = text_.substr(start, pos_ - start);
   } else if (is_digit(c) || ((c == '-' || c == '+' || c == '.') && pos_ + 1 < text_.size() &&
                              (is_digit(text_[pos_ + 1]) || (text_[pos_ + 1] == '.' && c != '.')))) {
-    take();
-    while (pos_ < text_.size() && (is_digit(text_[pos_]) || text_[pos_] == '.')) take();
-    if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
-      take();
-      if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) take();
-      while (pos_ < text_.size() && is_digit(text_[pos_])) take();
-    }
-    t.kind = TokenKind::Number;
-    t.text = text_.substr(start, pos_ - start);
-    // a number glued to letters (`1.5x`) is a typo, not two tokens
-    if (pos_ < text_.size() && is_ident_char(text_[pos_])) {
-      while (pos_ < text_.size() && is_ident_char(text_[pos_])) take();
-      throw InputError(t.where, "expected a number, found " + quoted(text_.substr(start, pos_ - start)));
-    }
+    scan_number(t);
   } else if (c == '"' || c == '\'') {
-    const char close = c;
-    take();
-    std::string value;
-    while (true) {
-      if (pos_ >= text_.size() || text_[pos_] == '\n') {
-        throw InputError(t.where, std::string("expected a closing ") + close + " for this " +
-                                      (close == '"' ? "string" : "character") + ", found end of line");
-      }
-      char d = text_[pos_];
-      take();
-      if (d == close) break;
-      // a backslash before the newline would hide it from the line count: the string is unclosed
-      if (d == '\\' && pos_ < text_.size() && text_[pos_] != '\n') {
-        char e = text_[pos_];
-        take();
-        value += e == 'n' ? '\n' : e == 't' ? '\t' : e;
-      } else {
-        value += d;
-      }
-    }
-    t.kind = close == '"' ? TokenKind::String : TokenKind::Char;
-    t.text = value;
-    if (t.kind == TokenKind::Char && value.size() != 1) {
-      throw InputError(t.where, "expected one character between single quotes, found " +
-                                    (value.empty() ? std::string("none") : quoted(value)));
-    }
+    scan_quoted(t);
   } else if (c == '#') {
     take();
     while (pos_ < text_.size() && is_ident_char(text_[pos_])) take();
@@ -175,6 +133,60 @@ Token Lexer::scan() {
                                   quoted(std::string(1, c)));
   }
   return t;
+}
+
+void Lexer::take() {
+  ++pos_;
+  ++column_;
+}
+
+// digits with an optional sign, point and exponent
+void Lexer::scan_number(Token& t) {
+  const size_t start = pos_;
+  take();
+  while (pos_ < text_.size() && (is_digit(text_[pos_]) || text_[pos_] == '.')) take();
+  if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+    take();
+    if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) take();
+    while (pos_ < text_.size() && is_digit(text_[pos_])) take();
+  }
+  t.kind = TokenKind::Number;
+  t.text = text_.substr(start, pos_ - start);
+  // a number glued to letters (`1.5x`) is a typo, not two tokens
+  if (pos_ < text_.size() && is_ident_char(text_[pos_])) {
+    while (pos_ < text_.size() && is_ident_char(text_[pos_])) take();
+    throw InputError(t.where, "expected a number, found " + quoted(text_.substr(start, pos_ - start)));
+  }
+}
+
+// a "string" or a 'c'haracter on one line, with \n, \t and \<char> escapes
+void Lexer::scan_quoted(Token& t) {
+  const char close = text_[pos_];
+  take();
+  std::string value;
+  while (true) {
+    if (pos_ >= text_.size() || text_[pos_] == '\n') {
+      throw InputError(t.where, std::string("expected a closing ") + close + " for this " +
+                                    (close == '"' ? "string" : "character") + ", found end of line");
+    }
+    const char d = text_[pos_];
+    take();
+    if (d == close) break;
+    // a backslash before the newline would hide it from the line count: the string is unclosed
+    if (d == '\\' && pos_ < text_.size() && text_[pos_] != '\n') {
+      const char e = text_[pos_];
+      take();
+      value += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+    } else {
+      value += d;
+    }
+  }
+  t.kind = close == '"' ? TokenKind::String : TokenKind::Char;
+  t.text = value;
+  if (t.kind == TokenKind::Char && value.size() != 1) {
+    throw InputError(t.where, "expected one character between single quotes, found " +
+                                  (value.empty() ? std::string("none") : quoted(value)));
+  }
 }
 
 }  // namespace d2k

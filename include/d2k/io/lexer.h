@@ -49,6 +49,10 @@ class Lexer {
 
  private:
   Token scan();
+  // one character further on the same line (callers never take a newline)
+  void take();
+  void scan_number(Token& t);
+  void scan_quoted(Token& t);
   SourceLocation here() const;
   void skip_space_and_comments();
 

@@ -248,92 +248,105 @@ double adaptive_mutation_scale(const OperatorSettings& rates, std::uint64_t crea
 
 // ---- crossovers ----
 
-std::optional<Configuration> cp_crossover(const Configuration& a, const Configuration& b, bool subgraph_fixing,
-                                          Rng& rng) {
-  const auto pairs = align(a, b);
-  if (!pairs) return std::nullopt;
-  const Configuration* parent[2] = {&a, &b};
+namespace {
 
-  // the child's modules in order: each run of unmatched modules and each matched pair from a
-  // (0) or b (1); index[p][i] is module i of parent p in the child, or -1
+// the child of a CP crossover, module by module: each run of unmatched modules and each matched
+// pair taken from parent a (0) or b (1); index[p][i] is module i of parent p in the child, or -1
+struct CrossoverPlan {
   struct Entry {
     int from;     // parent the module is copied from
     int module;   // its index there
     int partner;  // matched module in the other parent, or -1
   };
+  const Configuration* parent[2];
   std::vector<Entry> entries;
-  std::vector<int> index[2] = {std::vector<int>(a.modules.size(), -1), std::vector<int>(b.modules.size(), -1)};
+  std::vector<int> index[2];
+};
+
+CrossoverPlan plan_crossover(const Configuration& a, const Configuration& b, const std::vector<std::pair<int, int>>& pairs,
+                             Rng& rng) {
+  CrossoverPlan plan{{&a, &b}, {}, {std::vector<int>(a.modules.size(), -1), std::vector<int>(b.modules.size(), -1)}};
   int ia = 0, ib = 0;
-  for (std::size_t k = 0; k <= pairs->size(); ++k) {
-    const int ea = k < pairs->size() ? (*pairs)[k].first : static_cast<int>(a.modules.size());
-    const int eb = k < pairs->size() ? (*pairs)[k].second : static_cast<int>(b.modules.size());
+  for (std::size_t k = 0; k <= pairs.size(); ++k) {
+    const int ea = k < pairs.size() ? pairs[k].first : static_cast<int>(a.modules.size());
+    const int eb = k < pairs.size() ? pairs[k].second : static_cast<int>(b.modules.size());
     if (ea > ia || eb > ib) {
       const int from = static_cast<int>(rng.uniform_int(2));
       const int lo = from == 0 ? ia : ib, hi = from == 0 ? ea : eb;
       for (int i = lo; i < hi; ++i) {
-        index[from][i] = static_cast<int>(entries.size());
-        entries.push_back({from, i, -1});
+        plan.index[from][i] = static_cast<int>(plan.entries.size());
+        plan.entries.push_back({from, i, -1});
       }
     }
-    if (k < pairs->size()) {
+    if (k < pairs.size()) {
       const int from = static_cast<int>(rng.uniform_int(2));
-      index[0][ea] = index[1][eb] = static_cast<int>(entries.size());
-      entries.push_back({from, from == 0 ? ea : eb, from == 0 ? eb : ea});
+      plan.index[0][ea] = plan.index[1][eb] = static_cast<int>(plan.entries.size());
+      plan.entries.push_back({from, from == 0 ? ea : eb, from == 0 ? eb : ea});
     }
     ia = ea + 1;
     ib = eb + 1;
   }
+  return plan;
+}
 
-  // modules and attachments, mapped into the child
+// parent `from`'s attachment `at`, mapped into the child as an attachment of m; false when
+// its child module is not in the child
+bool add_mapped(const CrossoverPlan& plan, Module& m, const Attachment& at, int from) {
+  const int target = plan.index[from][at.child_module];
+  if (target < 0) return false;
+  Attachment copy = at;
+  copy.child_module = target;
+  m.attachments.push_back(copy);
+  return true;
+}
+
+// the child's modules with their attachments mapped; without fixing, an attachment leading
+// out of the child rejects it
+std::optional<Configuration> mapped_modules(const CrossoverPlan& plan, bool subgraph_fixing) {
   Configuration child;
-  child.task_params = a.task_params;
-  child.modules.reserve(entries.size());
-  auto add_mapped = [&](Module& m, const Attachment& at, int from) {
-    const int target = index[from][at.child_module];
-    if (target < 0) return false;
-    Attachment copy = at;
-    copy.child_module = target;
-    m.attachments.push_back(copy);
-    return true;
-  };
-  for (const Entry& e : entries) {
-    const Module& src = parent[e.from]->modules[e.module];
+  child.task_params = plan.parent[0]->task_params;
+  child.modules.reserve(plan.entries.size());
+  for (const CrossoverPlan::Entry& e : plan.entries) {
+    const Module& src = plan.parent[e.from]->modules[e.module];
     Module m = src;
     m.attachments.clear();
     for (const Attachment& at : src.attachments) {
-      if (add_mapped(m, at, e.from)) continue;
+      if (add_mapped(plan, m, at, e.from)) continue;
       if (!subgraph_fixing) return std::nullopt;
       // fixing: the other parent's attachment at this connector, if it leads into the child
       if (e.partner < 0) continue;
-      for (const Attachment& o : parent[1 - e.from]->modules[e.partner].attachments)
-        if (o.parent_connector == at.parent_connector) add_mapped(m, o, 1 - e.from);
+      for (const Attachment& o : plan.parent[1 - e.from]->modules[e.partner].attachments)
+        if (o.parent_connector == at.parent_connector) add_mapped(plan, m, o, 1 - e.from);
     }
     child.modules.push_back(std::move(m));
   }
+  return child;
+}
 
-  // fixing: a common module also takes the other parent's attachments at connectors it leaves
-  // free (neither outgoing nor incoming), so that runs taken from that parent stay reachable
-  if (subgraph_fixing) {
-    std::vector<std::vector<int>> incoming(child.modules.size());
-    for (const Module& m : child.modules)
-      for (const Attachment& at : m.attachments) incoming[at.child_module].push_back(at.child_connector);
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const Entry& e = entries[i];
-      if (e.partner < 0) continue;
-      Module& m = child.modules[i];
-      for (const Attachment& o : parent[1 - e.from]->modules[e.partner].attachments) {
-        const int k = o.parent_connector;
-        const bool used = std::any_of(m.attachments.begin(), m.attachments.end(),
-                                      [&](const Attachment& x) { return x.parent_connector == k; }) ||
-                          std::find(incoming[i].begin(), incoming[i].end(), k) != incoming[i].end();
-        if (!used && add_mapped(m, o, 1 - e.from))
-          incoming[m.attachments.back().child_module].push_back(o.child_connector);
-      }
+// fixing: a common module also takes the other parent's attachments at connectors it leaves
+// free (neither outgoing nor incoming), so that runs taken from that parent stay reachable
+void adopt_partner_attachments(const CrossoverPlan& plan, Configuration& child) {
+  std::vector<std::vector<int>> incoming(child.modules.size());
+  for (const Module& m : child.modules)
+    for (const Attachment& at : m.attachments) incoming[at.child_module].push_back(at.child_connector);
+  for (std::size_t i = 0; i < plan.entries.size(); ++i) {
+    const CrossoverPlan::Entry& e = plan.entries[i];
+    if (e.partner < 0) continue;
+    Module& m = child.modules[i];
+    for (const Attachment& o : plan.parent[1 - e.from]->modules[e.partner].attachments) {
+      const int k = o.parent_connector;
+      const bool used = std::any_of(m.attachments.begin(), m.attachments.end(),
+                                    [&](const Attachment& x) { return x.parent_connector == k; }) ||
+                        std::find(incoming[i].begin(), incoming[i].end(), k) != incoming[i].end();
+      if (!used && add_mapped(plan, m, o, 1 - e.from))
+        incoming[m.attachments.back().child_module].push_back(o.child_connector);
     }
   }
+}
 
-  // child connectors that clash with the child's own outgoing ones: moved to a free connector
-  // (fixing) or the child is rejected
+// child connectors that clash with the child's own outgoing ones: moved to a free connector
+// (fixing) or the child is rejected (false)
+bool resolve_connector_clashes(Configuration& child, bool subgraph_fixing) {
   std::vector<std::vector<bool>> outgoing(child.modules.size());
   for (std::size_t i = 0; i < child.modules.size(); ++i) {
     outgoing[i].assign(connectors_of(child.modules[i]), false);
@@ -349,7 +362,7 @@ std::optional<Configuration> cp_crossover(const Configuration& a, const Configur
         ++k;
         continue;
       }
-      if (!subgraph_fixing || at.is_const) return std::nullopt;
+      if (!subgraph_fixing || at.is_const) return false;
       const auto free = std::find(out.begin(), out.end(), false);
       if (free != out.end()) {
         at.child_connector = static_cast<int>(free - out.begin());
@@ -359,9 +372,22 @@ std::optional<Configuration> cp_crossover(const Configuration& a, const Configur
       }
     }
   }
+  return true;
+}
 
-  if (subgraph_fixing) keep_only(child, reachable_from(child, 0));
-  if (!acceptable(child, a, &b)) return std::nullopt;
+}  // namespace
+
+std::optional<Configuration> cp_crossover(const Configuration& a, const Configuration& b, bool subgraph_fixing,
+                                          Rng& rng) {
+  const auto pairs = align(a, b);
+  if (!pairs) return std::nullopt;
+  const CrossoverPlan plan = plan_crossover(a, b, *pairs, rng);
+  std::optional<Configuration> child = mapped_modules(plan, subgraph_fixing);
+  if (!child) return std::nullopt;
+  if (subgraph_fixing) adopt_partner_attachments(plan, *child);
+  if (!resolve_connector_clashes(*child, subgraph_fixing)) return std::nullopt;
+  if (subgraph_fixing) keep_only(*child, reachable_from(*child, 0));
+  if (!acceptable(*child, a, &b)) return std::nullopt;
   return child;
 }
 

@@ -5,16 +5,16 @@
 char evalType[] = "ffEvaluator";
 
 #evaluator
-int numComponents = 5;
+int numComponents = 6;
 double dt = 0.005;           // s
-double simTimeout = 12.0;    // s of simulated time
+double simTimeout = 20.0;    // s of simulated time
 double maxRealtime = 30.0;   // s of wall clock per evaluation
 int numTaskParams = 0;
 
 #ffEvaluator
 int useDynamicSimulation = 1;
 int numEndPoints = 1;
-int numBasePoses = 1;
+int numBasePoses = 2;         // two path groups, the second from where the first left the robot
 double originPosX = 0;       // the spacecraft starts at rest here, 1 m above the (unused) floor
 double originPosY = 0;
 double originPosZ = 1.0;
@@ -58,3 +58,18 @@ char class[] = "collisionDetector";
 int checkSelfCollisions = 1;
 int readObstacles = 0;
 int checkJointLimits = 1;
+
+#evComponent5
+char class[] = "path";
+char label[] = "seam2";
+int pathNum = 1;
+int endPtNum = 0;
+double vel = 0.25;          // m/s
+double omega = 1.0;         // rad/s
+double maxAcc = 1.0;        // m/s^2
+double maxOmegaDot = 3.0;   // rad/s^2
+int useSameTol = 1;
+double tol = 0.005;         // m
+double vTol = 0.02;         // m/s
+double angleTol = 0.05;     // rad
+char pathFilename[] = "seam2.txt";

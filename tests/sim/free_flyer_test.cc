@@ -171,14 +171,41 @@ TEST(FreeFlyer, TheSriControllerIgnoringTheReactionsMissesThePath) {
   const FlyerRun sri = run_task(edited_task("char class[] = \"ffController\";", "char class[] = \"sriController\";"));
   ASSERT_TRUE(sri.ev.ok()) << sri.ev.reason;
   const double tol = *ff.design.task->paths[0].spec.tol;
-  // measured: the seam off by 8 mm (1.6 tolerances, six times the ffController's 1.3 mm), the
-  // tool turned 0.034 rad off (0.022 with the ffController), and the path not done in time
+  // measured: the seam off by 7.6 mm (1.5 tolerances, six times the ffController's 1.3 mm), the
+  // tool turned up to 0.040 rad off (0.022 with the ffController), and the task done 4 s later
+  // (18.59 s against 14.58 s): the path follower's feedback keeps making up for the base's drift
   const double miss = seam_error(sri);
   std::printf("seam error: sriController %.4g m, ffController %.4g m\n", miss, seam_error(ff));
-  EXPECT_GT(miss, 1.5 * tol);
+  EXPECT_GT(miss, 1.4 * tol);
   EXPECT_GT(miss, 4 * seam_error(ff));
   EXPECT_GT(sri.ev.value(MetricId::OrientationError, MetricMode::Max), 1.4 * ff.ev.value(MetricId::OrientationError, MetricMode::Max));
-  EXPECT_FALSE(sri.ev.completed);
+  EXPECT_GT(sri.ev.value(MetricId::Time, MetricMode::None), ff.ev.value(MetricId::Time, MetricMode::None) + 2);
+}
+
+// no base-pose search between path groups: the second starts where the first left the robot,
+// every recorded step dt after the last, the base never jumping (a search would move the robot
+// without simulated time)
+TEST(FreeFlyer, TheSecondGroupStartsWhereTheFirstLeftTheRobot) {
+  const FlyerRun& r = ff_run();
+  ASSERT_TRUE(r.ev.completed) << r.ev.reason;
+  ASSERT_EQ(r.design.task->num_groups(), 2);
+  const Trace& t = r.trace;
+  const int tx = column(t, "target0.x");
+  const double second = r.design.task->group(1)[0]->spec.points[0].position.x();
+  size_t start = 0;
+  for (size_t i = 0; i < t.rows.size() && !start; ++i)
+    if (t.rows[i][tx] == second) start = i;
+  ASSERT_GT(start, 0u) << "the second group never ran";
+  const double dt = r.design.task->dt;
+  double jump = 0;
+  for (size_t i = 1; i < t.rows.size(); ++i) {
+    EXPECT_NEAR(t.rows[i][0] - t.rows[i - 1][0], dt, 1e-9) << i;
+    for (int k = 1; k <= 7; ++k) jump = std::max(jump, std::abs(t.rows[i][k] - t.rows[i - 1][k]));
+  }
+  EXPECT_LT(jump, 1e-3);  // per 5 ms step: m, and quaternion components
+  // the spacecraft is still drifting when the second group begins
+  const Eigen::Map<const Eigen::Matrix<double, 6, 1>> v(&t.rows[start][1 + r.design.model->get()->nq]);
+  EXPECT_GT(v.norm(), 1e-3);
 }
 
 // a pose of the free flyer away from singularities, its base turned and moved
@@ -252,12 +279,13 @@ TEST(FreeFlyer, GeneralizedJacobianMatchesFiniteDifferencesOfTheFreeFloatingMoti
 }
 
 // kinematic steps move the base with the zero-momentum velocity (the hand-made robot's wrist
-// roll reaches its limit on the last segment there, so the path is not completed)
+// roll reaches its limit on the first path's last segment there: that path is 98 % done, the
+// second never starts)
 TEST(FreeFlyer, KinematicSimulationMovesTheBaseByMomentum) {
   const Task task = edited_task("int useDynamicSimulation = 1;", "int useDynamicSimulation = 0;");
   const FlyerRun r = run_task(task);
   ASSERT_TRUE(r.ev.ok()) << r.ev.reason;
-  EXPECT_GT(r.ev.value(MetricId::PathCompletion, MetricMode::None), 0.9);
+  EXPECT_GT(r.ev.value(MetricId::PathCompletion, MetricMode::None), 0.45);
   EXPECT_LT(seam_error(r), *task.paths[0].spec.tol);
   // the base moved, and the momentum of each step's velocities is zero
   const mjModel* m = r.design.model->get();

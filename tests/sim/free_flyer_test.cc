@@ -88,9 +88,9 @@ TEST(FreeFlyer, TraceCarriesEveryCoordinateInMujocoOrder) {
 }
 
 // MuJoCo's RK4 turns a free joint by the average of its stages' body-frame angular velocities,
-// which is second order: the linear momentum drifts as dt^2 (measured: 1.5e-7 of the arm's at
-// the task's 5 ms, 2e-8 at 2 ms, 5e-9 at 1 ms, 3.5e-10 at 0.25 ms; angular: 4e-9, 1e-10,
-// 7e-12, 3e-14). The whole path at 0.25 ms holds 1e-9.
+// which is second order: the linear momentum drifts as dt^2 (measured: 1.4e-7 of the arm's at
+// the task's 5 ms, 2.2e-8 at 2 ms, 5.5e-9 at 1 ms, 3.5e-10 at 0.25 ms; angular: 3.7e-9,
+// 9e-11, 6e-12, 3e-14). The whole task at 0.25 ms holds 1e-9.
 TEST(FreeFlyer, MomentumStaysZeroOverTheDynamicPath) {
   const FlyerRun r = run_task(edited_task("double dt = 0.005;", "double dt = 0.00025;"));
   EXPECT_EQ(r.design.model->get()->opt.integrator, mjINT_RK4);

@@ -226,16 +226,24 @@ PathFollower::Segment PathFollower::segment() const {
   return {b.position, b.position, b.orientation, b.orientation};
 }
 
-Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity, double dt,
-                                     const std::optional<FrameMotion>& frame) {
-  if (!(dt > 0) || !std::isfinite(dt))
-    throw std::invalid_argument("path: dt must be positive and finite, found " + number(dt));
-  require_frame(frame.has_value());
+namespace {
+
+void check_finite_motion(const Pose& tcp, const Twist& tcp_velocity, const std::optional<FrameMotion>& frame) {
   if (!tcp.matrix().allFinite() || !tcp_velocity.linear.allFinite() || !tcp_velocity.angular.allFinite())
     throw std::invalid_argument("path: the TCP pose and velocity must be finite");
   if (frame && (!frame->pose.matrix().allFinite() || !frame->twist.linear.allFinite() ||
                 !frame->twist.angular.allFinite()))
     throw std::invalid_argument("path: the frame pose and velocity must be finite");
+}
+
+}  // namespace
+
+Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity, double dt,
+                                     const std::optional<FrameMotion>& frame) {
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw std::invalid_argument("path: dt must be positive and finite, found " + number(dt));
+  require_frame(frame.has_value());
+  check_finite_motion(tcp, tcp_velocity, frame);
 
   // the TCP in path coordinates (a world path is a relative path in a frame at rest; it skips
   // the frame's identity products, which change no digit)
@@ -258,106 +266,14 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     start_q_ = q;
   }
 
-  // advance past every via point reached (the last one always counts as a stop point)
-  const int n = static_cast<int>(points_.size());
-  auto is_stop = [&](int i) { return points_[i].stop || i == n - 1; };
-  // what remains to the target, straight and as a rotation; kept for the command below
-  Eigen::Vector3d e, rot;
-  double d = 0, th = 0;  // m, rad: |e|, |rot|
-  while (!done()) {
-    const Point& t = points_[target_];
-    e = t.position - p;
-    d = e.norm();
-    rot = rotation_vector(q, t.orientation);
-    th = rot.norm();
-    if (d >= t.tol || th >= t.angle_tol) break;
-    if (is_stop(target_) && speed >= t.v_tol) break;
-    current_ = target_++;
-    progress_ = 0;
-    ep_.setZero();
-  }
-
+  const Remainder rest = advance(p, q, speed);
   // once done the command is zero (hold); the TCP was slower than vTol
   Twist cmd;
   Eigen::Vector3d link_v = Eigen::Vector3d::Zero();  // link_path: com velocity seen from the TCP, frame coordinates
   if (!done()) {
-    // furthest projection onto the current segment
-    const Segment s = segment();
-    const Eigen::Vector3d ab = s.b - s.a;
-    double lambda = 1;
-    if (ab.squaredNorm() > 0) {
-      lambda = (p - s.a).dot(ab) / ab.squaredNorm();
-    } else if (const double turn = angle_between(s.qa, s.qb); turn > 0) {
-      lambda = 1 - angle_between(q, s.qb) / turn;
-    }
-    progress_ = std::max(progress_, std::clamp(lambda, 0.0, 1.0));
-
-    // speed limits straight towards the target: cruise, brake for the next stop point, and
-    // cross a pass-through point slowly enough to land inside its tolerances
-    const Point& t = points_[target_];
-    const bool stop = is_stop(target_);
-    if (dt != braking_dt_) {
-      braking_dt_ = dt;
-      lin_far_ = braking_cap_distance(spec_.vel, spec_.max_acc, dt);
-      ang_far_ = braking_cap_distance(spec_.omega, spec_.max_omega_dot, dt);
-    }
-    double lin_cap = braking_limit(d + rest_len_[target_], spec_.vel, lin_far_, spec_.max_acc, dt);
-    double ang_cap = braking_limit(th + rest_angle_[target_], spec_.omega, ang_far_, spec_.max_omega_dot, dt);
-    // crossing_speed(x, ...) >= braking_speed(x, ...), so beyond far it leaves the cap alone
-    if (!stop && !(d > lin_far_)) lin_cap = std::min(lin_cap, crossing_speed(d, t.tol, spec_.max_acc, dt));
-    if (!stop && !(th > ang_far_))
-      ang_cap = std::min(ang_cap, crossing_speed(th, t.angle_tol, spec_.max_omega_dot, dt));
-    // near a stop point the proportional laws kp d and qkp theta
-    const double s_lin = stop ? std::min(lin_cap, gains_.kp * d) : lin_cap;
-    const double s_ang = stop ? std::min(ang_cap, gains_.qkp * th) : ang_cap;
-
-    // (reciprocals: each remainder divides several times; 0 when there is none)
-    const double inv_d = d > 0 ? 1 / d : 0;      // 1/m
-    const double inv_th = th > 0 ? 1 / th : 0;   // 1/rad
-    const Eigen::Vector3d u = e * inv_d;
-    const Eigen::Vector3d axis = rot * inv_th;
-    // commands at the given speeds: integral term near a stop point, never faster than the
-    // TCP can stop from, then the acceleration and speed bounds
-    auto linear_command = [&](double speed) {
-      Eigen::Vector3d v = u * speed;
-      if (stop && d < gains_.pd_thresh && gains_.ki > 0) {
-        ep_ += e * dt;
-        v += gains_.ki * ep_;
-      }
-      v = saturate(v, lin_cap);
-      return saturate(step_towards(last_.linear, v, spec_.max_acc * dt), spec_.vel);
-    };
-    auto angular_command = [&](double speed) {
-      return saturate(step_towards(last_.angular, axis * speed, spec_.max_omega_dot * dt), spec_.omega);
-    };
-
-    // the motion that needs longer at its limits leads with its own law; the other covers the
-    // same fraction of its remainder per step (within its limits), so the orientation stays
-    // on the slerp between the via points
-    const double t_lin = d > 0 && lin_cap > 0 ? d / lin_cap : 0;   // s, at the limits
-    const double t_ang = th > 0 && ang_cap > 0 ? th / ang_cap : 0;
-    // (a tie within rounding goes to the linear law: both finishing within this step is a
-    // common tie, and rounding must not pick the law, or a change in the last digit of the
-    // Jacobian changes the trajectory)
-    if (t_ang > t_lin * (1 + 1e-9)) {
-      cmd.angular = angular_command(s_ang);
-      const double rate = std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
-      cmd.linear = linear_command(std::min(lin_cap, rate * d));
-    } else {
-      cmd.linear = linear_command(s_lin);
-      const double rate = std::max(0.0, cmd.linear.dot(u)) * inv_d;  // 1/s
-      cmd.angular = angular_command(std::min(ang_cap, rate * th));
-    }
-    if (spec_.link_path) {
-      // the com c seen from the TCP (its vector from the TCP, the TCP's orientation held):
-      // now q q^-1 (c - p) = c - p, at the target q q_t^-1 (c - p_t). It covers the same
-      // fraction of that line per step as the command covers of the TCP's remainder.
-      const Eigen::Vector3d c = f.com;
-      const Eigen::Vector3d goal = (q * t.orientation.conjugate()) * (c - t.position);
-      const double frac = d > 0 ? std::max(0.0, cmd.linear.dot(u)) * inv_d
-                                : std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
-      link_v = frac * (goal - (c - p));
-    }
+    project(p, q);
+    cmd = command(rest, dt);
+    if (spec_.link_path) link_v = link_velocity(p, q, rest, cmd, f.com);
   }
   last_ = cmd;
 
@@ -373,6 +289,121 @@ Twist PathFollower::compute_velocity(const Pose& tcp, const Twist& tcp_velocity,
     out.linear = frame_v + into_world(cmd.linear);
   }
   return out;
+}
+
+bool PathFollower::is_stop(int i) const { return points_[i].stop || i == static_cast<int>(points_.size()) - 1; }
+
+// past every via point reached (the last one always counts as a stop point)
+PathFollower::Remainder PathFollower::advance(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, double speed) {
+  Remainder r;
+  while (!done()) {
+    const Point& t = points_[target_];
+    r.e = t.position - p;
+    r.d = r.e.norm();
+    r.rot = rotation_vector(q, t.orientation);
+    r.th = r.rot.norm();
+    if (r.d >= t.tol || r.th >= t.angle_tol) break;
+    if (is_stop(target_) && speed >= t.v_tol) break;
+    current_ = target_++;
+    progress_ = 0;
+    ep_.setZero();
+  }
+  return r;
+}
+
+// the furthest projection onto the current segment
+void PathFollower::project(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  const Segment s = segment();
+  const Eigen::Vector3d ab = s.b - s.a;
+  double lambda = 1;
+  if (ab.squaredNorm() > 0) {
+    lambda = (p - s.a).dot(ab) / ab.squaredNorm();
+  } else if (const double turn = angle_between(s.qa, s.qb); turn > 0) {
+    lambda = 1 - angle_between(q, s.qb) / turn;
+  }
+  progress_ = std::max(progress_, std::clamp(lambda, 0.0, 1.0));
+}
+
+// speed limits straight towards the target: cruise, brake for the next stop point, and cross
+// a pass-through point slowly enough to land inside its tolerances; near a stop point the
+// proportional laws kp d and qkp theta
+PathFollower::SpeedLimits PathFollower::speed_limits(const Remainder& r, double dt) {
+  const Point& t = points_[target_];
+  const bool stop = is_stop(target_);
+  if (dt != braking_dt_) {
+    braking_dt_ = dt;
+    lin_far_ = braking_cap_distance(spec_.vel, spec_.max_acc, dt);
+    ang_far_ = braking_cap_distance(spec_.omega, spec_.max_omega_dot, dt);
+  }
+  SpeedLimits l;
+  l.lin_cap = braking_limit(r.d + rest_len_[target_], spec_.vel, lin_far_, spec_.max_acc, dt);
+  l.ang_cap = braking_limit(r.th + rest_angle_[target_], spec_.omega, ang_far_, spec_.max_omega_dot, dt);
+  // crossing_speed(x, ...) >= braking_speed(x, ...), so beyond far it leaves the cap alone
+  if (!stop && !(r.d > lin_far_)) l.lin_cap = std::min(l.lin_cap, crossing_speed(r.d, t.tol, spec_.max_acc, dt));
+  if (!stop && !(r.th > ang_far_))
+    l.ang_cap = std::min(l.ang_cap, crossing_speed(r.th, t.angle_tol, spec_.max_omega_dot, dt));
+  l.lin = stop ? std::min(l.lin_cap, gains_.kp * r.d) : l.lin_cap;
+  l.ang = stop ? std::min(l.ang_cap, gains_.qkp * r.th) : l.ang_cap;
+  return l;
+}
+
+// the command in path coordinates towards the target
+Twist PathFollower::command(const Remainder& r, double dt) {
+  const SpeedLimits l = speed_limits(r, dt);
+  const bool stop = is_stop(target_);
+  // (reciprocals: each remainder divides several times; 0 when there is none)
+  const double inv_d = r.d > 0 ? 1 / r.d : 0;      // 1/m
+  const double inv_th = r.th > 0 ? 1 / r.th : 0;   // 1/rad
+  const Eigen::Vector3d u = r.e * inv_d;
+  const Eigen::Vector3d axis = r.rot * inv_th;
+  // commands at the given speeds: integral term near a stop point, never faster than the
+  // TCP can stop from, then the acceleration and speed bounds
+  auto linear_command = [&](double speed) {
+    Eigen::Vector3d v = u * speed;
+    if (stop && r.d < gains_.pd_thresh && gains_.ki > 0) {
+      ep_ += r.e * dt;
+      v += gains_.ki * ep_;
+    }
+    v = saturate(v, l.lin_cap);
+    return saturate(step_towards(last_.linear, v, spec_.max_acc * dt), spec_.vel);
+  };
+  auto angular_command = [&](double speed) {
+    return saturate(step_towards(last_.angular, axis * speed, spec_.max_omega_dot * dt), spec_.omega);
+  };
+
+  // the motion that needs longer at its limits leads with its own law; the other covers the
+  // same fraction of its remainder per step (within its limits), so the orientation stays
+  // on the slerp between the via points
+  const double t_lin = r.d > 0 && l.lin_cap > 0 ? r.d / l.lin_cap : 0;   // s, at the limits
+  const double t_ang = r.th > 0 && l.ang_cap > 0 ? r.th / l.ang_cap : 0;
+  // (a tie within rounding goes to the linear law: both finishing within this step is a
+  // common tie, and rounding must not pick the law, or a change in the last digit of the
+  // Jacobian changes the trajectory)
+  Twist cmd;
+  if (t_ang > t_lin * (1 + 1e-9)) {
+    cmd.angular = angular_command(l.ang);
+    const double rate = std::max(0.0, cmd.angular.dot(axis)) * inv_th;  // 1/s
+    cmd.linear = linear_command(std::min(l.lin_cap, rate * r.d));
+  } else {
+    cmd.linear = linear_command(l.lin);
+    const double rate = std::max(0.0, cmd.linear.dot(u)) * inv_d;  // 1/s
+    cmd.angular = angular_command(std::min(l.ang_cap, rate * r.th));
+  }
+  return cmd;
+}
+
+// link paths: the com c seen from the TCP (its vector from the TCP, the TCP's orientation
+// held): now q q^-1 (c - p) = c - p, at the target q q_t^-1 (c - p_t). It covers the same
+// fraction of that line per step as the command covers of the TCP's remainder.
+Eigen::Vector3d PathFollower::link_velocity(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Remainder& r,
+                                            const Twist& cmd, const Eigen::Vector3d& c) const {
+  const Point& t = points_[target_];
+  const double inv_d = r.d > 0 ? 1 / r.d : 0;
+  const double inv_th = r.th > 0 ? 1 / r.th : 0;
+  const Eigen::Vector3d goal = (q * t.orientation.conjugate()) * (c - t.position);
+  const double frac = r.d > 0 ? std::max(0.0, cmd.linear.dot(r.e * inv_d)) * inv_d
+                              : std::max(0.0, cmd.angular.dot(r.rot * inv_th)) * inv_th;  // 1/s
+  return frac * (goal - (c - p));
 }
 
 double PathFollower::completion() const {

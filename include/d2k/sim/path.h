@@ -153,6 +153,22 @@ class PathFollower {
   };
   Segment segment() const;
   void require_frame(bool given) const;
+  // what remains to the target: straight (e, |e| = d) and as a rotation vector (rot, |rot| = th)
+  struct Remainder {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero(), rot = Eigen::Vector3d::Zero();
+    double d = 0, th = 0;  // m, rad
+  };
+  // speeds towards the target: the caps (m/s, rad/s) and the laws' speeds within them
+  struct SpeedLimits {
+    double lin_cap = 0, ang_cap = 0, lin = 0, ang = 0;
+  };
+  bool is_stop(int i) const;
+  Remainder advance(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, double speed);
+  void project(const Eigen::Vector3d& p, const Eigen::Quaterniond& q);
+  SpeedLimits speed_limits(const Remainder& r, double dt);
+  Twist command(const Remainder& r, double dt);
+  Eigen::Vector3d link_velocity(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Remainder& r,
+                                const Twist& cmd, const Eigen::Vector3d& com) const;
 
   PathSpec spec_;
   PathGains gains_;

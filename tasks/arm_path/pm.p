@@ -22,6 +22,10 @@ int stageLimit = 600;
 int minLimit = 50;
 int fillAtStartOfGroup = 0;
 int debugLimit = 6000;   // the default run: 2 to 8 s on two idle cores, most stop sooner (stageLimit)
+// group 1 is a crawl of parameter changes on one topology towards MAX saturation 1: twice
+// Darwin2K's parameter mutation rate, and a saturation term that doubles for every 0.05 less
+// (median first feasible 506 -> 380 on seeds 1..20, 506 -> 362 on 21..40)
+double paramMutationRate = 0.05;
 
 int numFilters = 3;
 int numMetrics = 5;
@@ -57,7 +61,7 @@ char name[] = "actuatorSaturationMetric";
 enum mode = MAX;
 double min = 0;
 double max = 10;
-double afdi = -0.2;
+double afdi = -0.05;
 int priority = 1;
 char op[] = "<=";
 double thresh = 1;

@@ -206,6 +206,65 @@ Task read_task(const PFile& p) { return read_task(p, nullptr); }
 
 Task read_task(const std::string& path) { return read_task(PFile::read(path)); }
 
+namespace {
+
+// an evaluator variable (the base's origin); false when n is none of them
+bool set_origin_param(const std::string& n, double v, Task& t, Eigen::Quaterniond& origin_q, bool& origin_q_set) {
+  if (n == "originPosX") t.origin.translation().x() = v;
+  else if (n == "originPosY") t.origin.translation().y() = v;
+  else if (n == "originPosZ") t.origin.translation().z() = v;
+  else if (n == "originHeading") origin_q = Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()), origin_q_set = true;
+  else if (n == "originOrientationR") origin_q.w() = v, origin_q_set = true;
+  else if (n == "originOrientationI") origin_q.x() = v, origin_q_set = true;
+  else if (n == "originOrientationJ") origin_q.y() = v, origin_q_set = true;
+  else if (n == "originOrientationK") origin_q.z() = v, origin_q_set = true;
+  else return false;
+  return true;
+}
+
+// an sriController variable; int variables take the ival's least significant bit
+bool set_sri_param(const std::string& n, const Parameter& value, SriParams& sri) {
+  const double v = value.value();
+  if (n == "mu") sri.mu = v;
+  else if (n == "lambda0") sri.lambda0 = v;
+  else if (n == "ignoreLimitThresh") sri.ignore_limit_thresh = v;
+  else if (n == "gradientStepSize") sri.gradient_step_size = v;
+  else if (n == "doGradientDescent") sri.do_gradient_descent = static_cast<int>(value.ival & 1);
+  else return false;
+  return true;
+}
+
+// a variable of the path or payload labelled `label`
+bool set_component_param(const std::string& label, const std::string& n, double v, Task& t) {
+  bool done = false;
+  for (auto& path : t.paths) {
+    if (path.label != label) continue;
+    done = true;
+    if (n == "vel") path.spec.vel = v;
+    else if (n == "omega") path.spec.omega = v;
+    else if (n == "maxAcc") path.spec.max_acc = v;
+    else if (n == "maxOmegaDot") path.spec.max_omega_dot = v;
+    else done = false;
+  }
+  for (auto& pl : t.payloads) {
+    if (pl.label != label) continue;
+    done = true;
+    Eigen::Quaterniond q(pl.origin.linear());
+    if (n == "originX") pl.origin.translation().x() = v;
+    else if (n == "originY") pl.origin.translation().y() = v;
+    else if (n == "originZ") pl.origin.translation().z() = v;
+    else if (n == "initialR") q.w() = v;
+    else if (n == "initialI") q.x() = v;
+    else if (n == "initialJ") q.y() = v;
+    else if (n == "initialK") q.z() = v;
+    else done = false;
+    if (q.norm() > 0) pl.origin.linear() = q.normalized().toRotationMatrix();
+  }
+  return done;
+}
+
+}  // namespace
+
 Task apply_task_params(const Task& task, const std::vector<Parameter>& values, const SourceLocation& where) {
   if (values.size() != task.task_params.size()) {
     throw InputError(where, "expected " + std::to_string(task.task_params.size()) + " task parameters for " +
@@ -216,52 +275,10 @@ Task apply_task_params(const Task& task, const std::vector<Parameter>& values, c
   bool origin_q_set = false;
   for (size_t i = 0; i < values.size(); ++i) {
     const TaskParamBinding& b = t.task_params[i];
-    const double v = values[i].value();
     const std::string& n = b.variable;
-    bool done = true;
-    if (b.component.empty()) {
-      if (n == "originPosX") t.origin.translation().x() = v;
-      else if (n == "originPosY") t.origin.translation().y() = v;
-      else if (n == "originPosZ") t.origin.translation().z() = v;
-      else if (n == "originHeading") origin_q = Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()), origin_q_set = true;
-      else if (n == "originOrientationR") origin_q.w() = v, origin_q_set = true;
-      else if (n == "originOrientationI") origin_q.x() = v, origin_q_set = true;
-      else if (n == "originOrientationJ") origin_q.y() = v, origin_q_set = true;
-      else if (n == "originOrientationK") origin_q.z() = v, origin_q_set = true;
-      else done = false;
-    } else if (is_sri_label(t, b.component)) {
-      if (n == "mu") t.sri.mu = v;
-      else if (n == "lambda0") t.sri.lambda0 = v;
-      else if (n == "ignoreLimitThresh") t.sri.ignore_limit_thresh = v;
-      else if (n == "gradientStepSize") t.sri.gradient_step_size = v;
-      else if (n == "doGradientDescent") t.sri.do_gradient_descent = static_cast<int>(values[i].ival & 1);
-      else done = false;
-    } else {
-      done = false;
-      for (auto& path : t.paths) {
-        if (path.label != b.component) continue;
-        done = true;
-        if (n == "vel") path.spec.vel = v;
-        else if (n == "omega") path.spec.omega = v;
-        else if (n == "maxAcc") path.spec.max_acc = v;
-        else if (n == "maxOmegaDot") path.spec.max_omega_dot = v;
-        else done = false;
-      }
-      for (auto& pl : t.payloads) {
-        if (pl.label != b.component) continue;
-        done = true;
-        Eigen::Quaterniond q(pl.origin.linear());
-        if (n == "originX") pl.origin.translation().x() = v;
-        else if (n == "originY") pl.origin.translation().y() = v;
-        else if (n == "originZ") pl.origin.translation().z() = v;
-        else if (n == "initialR") q.w() = v;
-        else if (n == "initialI") q.x() = v;
-        else if (n == "initialJ") q.y() = v;
-        else if (n == "initialK") q.z() = v;
-        else done = false;
-        if (q.norm() > 0) pl.origin.linear() = q.normalized().toRotationMatrix();
-      }
-    }
+    const bool done = b.component.empty() ? set_origin_param(n, values[i].value(), t, origin_q, origin_q_set)
+                      : is_sri_label(t, b.component) ? set_sri_param(n, values[i], t.sri)
+                                                     : set_component_param(b.component, n, values[i].value(), t);
     if (!done) throw InputError(where, "task parameter " + std::to_string(i) + " (" + n + ") cannot be set");
   }
   if (origin_q_set) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "sri_solver.h"
+
 namespace d2k {
 namespace {
 
@@ -233,7 +235,7 @@ const char* to_string(SriStatus s) {
   return "unknown sriController status";
 }
 
-SriController::SriController(const SriParams& params, SriJoints joints, const SriCosts& costs)
+SriSolver::SriSolver(const SriParams& params, SriJoints joints, const SriCosts& costs)
     : params_(params), joints_(std::move(joints)), costs_(costs) {
   setup_status_ = check_params(params_);
   if (setup_status_ == SriStatus::Ok) setup_status_ = check_joints(joints_);
@@ -244,7 +246,7 @@ SriController::SriController(const SriParams& params, SriJoints joints, const Sr
   }
 }
 
-void SriController::set_mode(SriMode m) {
+void SriSolver::set_mode(SriMode m) {
   mode_ = m;
   w_ref_ = 0;
   // the column scales 1/sqrt(cost) of this mode, once instead of every step
@@ -260,13 +262,13 @@ void SriController::set_mode(SriMode m) {
   }
 }
 
-const SriResult& SriController::fail(SriStatus s, Eigen::Index n) {
+const SriResult& SriSolver::fail(SriStatus s, Eigen::Index n) {
   still(n);
   result_.status = s;
   return result_;
 }
 
-const SriResult& SriController::still(Eigen::Index n) {
+const SriResult& SriSolver::still(Eigen::Index n) {
   result_.qdot.setZero(n);
   result_.manipulability = 0;
   result_.lambda = 0;
@@ -277,7 +279,7 @@ const SriResult& SriController::still(Eigen::Index n) {
   return result_;
 }
 
-const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+const SriResult& SriSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                       const Eigen::Ref<const Eigen::VectorXd>& xdot,
                                       const Eigen::Ref<const Eigen::VectorXd>& q) {
   // one end effector (6 rows) on a 6-DOF arm, on a redundant 7-DOF one (as common in
@@ -290,19 +292,51 @@ const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J
 }
 
 template <int M, int N>
-const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                            const Eigen::Ref<const Eigen::VectorXd>& xdot,
-                                            const Eigen::Ref<const Eigen::VectorXd>& q) {
+const SriResult& SriSolver::solve_sized(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                        const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                                        const Eigen::Ref<const Eigen::VectorXd>& q) {
   const Eigen::Index n = N > 0 ? N : J.cols();
   const Eigen::Index m = M > 0 ? M : J.rows();
   if (setup_status_ != SriStatus::Ok) return fail(setup_status_, n);
   if (n != joints_.lower.size() || q.size() != n || xdot.size() != m) {
     return fail(SriStatus::BadDimensions, n);
   }
-  // column weights: inactive DOFs (mode, or no effect on any end effector with a path) get 0.
-  // One pass over J finds its zero columns and fills Js = J S. The sum of all |entries| of J,
-  // xdot and q is finite exactly when every entry is, unless it overflows: only then are the
-  // entries looked at one by one.
+  const Eigen::Index active = weigh_columns<M, N>(J, xdot, q);
+  if (active < 0) return fail(SriStatus::NonFiniteInput, n);
+  if (active == 0 || m == 0) return still(n);
+  const bool avoid = avoids_limits(q);
+
+  double w = 0, lam = 0;
+  Eigen::Index r = 0;
+  // next to a step whose conditioning was well below the Gram path's certificate, this one's
+  // is too (the Jacobian moves little per step): the SVD, which it would come to, starts at once
+  const bool try_gram = last_conditioning_ >= 0.25 * certified_conditioning(params_);
+  if (try_gram && solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
+    last_conditioning_ = 1;
+  } else if (!solve_by_svd<M, N>(xdot.data(), avoid, w, lam, r)) {
+    return still(n);
+  }
+  double vs = 1;
+  if (!joint_velocities(n, vs)) return fail(SriStatus::NonFiniteResult, n);
+  result_.manipulability = w;
+  result_.lambda = lam;
+  result_.velocity_scale = vs;
+  result_.rate = task_rate<M>(J);
+  result_.rank = static_cast<int>(r);
+  result_.status = SriStatus::Ok;
+  return result_;
+}
+
+// column weights: inactive DOFs (mode, or no effect on any end effector with a path) get 0.
+// One pass over J finds its zero columns and fills Js = J S. The sum of all |entries| of J,
+// xdot and q is finite exactly when every entry is, unless it overflows: only then are the
+// entries looked at one by one. Returns the number of active columns, -1 for a non-finite input
+template <int M, int N>
+Eigen::Index SriSolver::weigh_columns(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                      const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Eigen::Index n = N > 0 ? N : J.cols();
+  const Eigen::Index m = M > 0 ? M : J.rows();
   scale_.resize(n);
   js_.resize(m, n);
   const double* jd = J.data();
@@ -331,98 +365,101 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
   }
   for (Eigen::Index i = 0; i < m; ++i) total += std::abs(xdot(i));
   for (Eigen::Index j = 0; j < n; ++j) total += std::abs(q(j));
-  if (!std::isfinite(total) && !(J.allFinite() && xdot.allFinite() && q.allFinite())) {
-    return fail(SriStatus::NonFiniteInput, n);
+  if (!std::isfinite(total) && !(J.allFinite() && xdot.allFinite() && q.allFinite())) return -1;
+  return active;
+}
+
+// null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space
+// of Js): whether |grad H| over the limited, active joints (as joint_limit_gradient) calls for
+// it; grad_ holds S grad H (used only when avoiding)
+bool SriSolver::avoids_limits(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (!(params_.do_gradient_descent & 1) || !(params_.gradient_step_size > 0)) return false;
+  grad_.setZero(q.size());
+  double norm2 = 0;
+  for (const Eigen::Index j : limited_) {
+    if (scale_(j) == 0) continue;
+    const double g = limit_gradient(q(j), joints_.lower(j), joints_.upper(j));
+    norm2 += g * g;
+    grad_(j) = g * scale_(j);
   }
-  if (active == 0 || m == 0) return still(n);
+  return std::sqrt(norm2) > params_.ignore_limit_thresh;
+}
 
-  // null-space joint-limit avoidance wants y -= k P S grad H (P: projector onto the null space of Js)
-  bool avoid = false;
-  if ((params_.do_gradient_descent & 1) && params_.gradient_step_size > 0) {
-    // grad H over the limited, active joints (as joint_limit_gradient) and its norm; grad_
-    // holds S grad H (used only when avoiding)
-    grad_.setZero(n);
-    double norm2 = 0;
-    for (const Eigen::Index j : limited_) {
-      if (scale_(j) == 0) continue;
-      const double g = limit_gradient(q(j), joints_.lower(j), joints_.upper(j));
-      norm2 += g * g;
-      grad_(j) = g * scale_(j);
-    }
-    avoid = std::sqrt(norm2) > params_.ignore_limit_thresh;
+// the damped least-squares step through the SVD of Js: y_ (with the null-space term), w, the
+// damping and the rank; false when Js is zero
+template <int M, int N>
+bool SriSolver::solve_by_svd(const double* xdot, bool avoid, double& w, double& lam, Eigen::Index& r) {
+  const Eigen::Index m = js_.rows(), n = js_.cols();
+  // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
+  decompose<M, N>();
+  const auto& sigma = sigma_;
+  const double s1 = sigma(0);
+  if (!(s1 > 0)) return false;
+
+  // rank r: singular values below kRankTol sigma1 are directions no DOF moves (out-of-plane
+  // rows of a planar robot, an exact singularity) and take no part in w or the inverse
+  while (r < sigma.size() && sigma(r) > kRankTol * s1) ++r;
+
+  // manipulability w = prod of the r leading singular values (= sqrt(det(Js Js^T)) when r = m)
+  w = 1;
+  for (Eigen::Index i = 0; i < r; ++i) w *= sigma(i);
+  const double rho = w / reference_manipulability(m, r, w);
+
+  // damping: by the manipulability ratio (tutorial's mu), and by the conditioning so that
+  // the inverse stays bounded even at a first step taken next to a singularity
+  const double mu = params_.mu;
+  const double l0 = params_.lambda0;
+  const double lam_ratio = rho < mu ? l0 * s1 * s1 * (1 - rho / mu) * (1 - rho / mu) : 0.0;
+  const double t = (sigma(r - 1) / s1) * (sigma(r - 1) / s1);
+  const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
+  lam = std::max(lam_ratio, lam_cond);
+  last_conditioning_ = r < sigma.size() ? 0.0 : t;
+
+  // task part in weighted coordinates: y = V_r diag(sigma / (sigma^2 + lambda)) U_r^T xdot.
+  // With A = Js (m <= n): U_i = w_i, V_i = g_i / sigma_i; with A = Js^T the other way round,
+  // so either way the i-th term is g_i (g_i or w_i . xdot) / (sigma_i^2 + lambda) or
+  // w_i (g_i . xdot) / (sigma_i^2 + lambda)
+  const bool wide = m <= n;
+  const Eigen::Index len = g_.rows(), k = w_.rows();
+  // (the columns of V, g_i or w_i, have n entries)
+  y_.setZero(n);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+    const double* gc = g_.data() + c * len;
+    const double* wc = w_.data() + c * k;
+    const double inv = 1 / (sigma(i) * sigma(i) + lam);
+    if (wide) add_scaled<N>(dot<M>(wc, xdot, m) * inv, gc, y_.data(), n);
+    else add_scaled<N>(dot<M>(gc, xdot, m) * inv, wc, y_.data(), n);
   }
+  if (avoid) avoid_limits_in_null_space<N>(r, wide);
+  return true;
+}
 
-  double w = 0, lam = 0;
-  Eigen::Index r = 0;
-  // next to a step whose conditioning was well below the Gram path's certificate, this one's
-  // is too (the Jacobian moves little per step): the SVD, which it would come to, starts at once
-  const bool try_gram = last_conditioning_ >= 0.25 * certified_conditioning(params_);
-  if (try_gram && solve_well_conditioned<M, N>(xdot.data(), avoid, w, r)) {
-    last_conditioning_ = 1;
-  } else {
-    // weighted Jacobian Js = U diag(sigma) V^T, singular values in decreasing order
-    decompose<M, N>();
-    const auto& sigma = sigma_;
-    const double s1 = sigma(0);
-    if (!(s1 > 0)) return still(n);
-
-    // rank r: singular values below kRankTol sigma1 are directions no DOF moves (out-of-plane
-    // rows of a planar robot, an exact singularity) and take no part in w or the inverse
-    while (r < sigma.size() && sigma(r) > kRankTol * s1) ++r;
-
-    // manipulability w = prod of the r leading singular values (= sqrt(det(Js Js^T)) when r = m)
-    w = 1;
-    for (Eigen::Index i = 0; i < r; ++i) w *= sigma(i);
-    const double rho = w / reference_manipulability(m, r, w);
-
-    // damping: by the manipulability ratio (tutorial's mu), and by the conditioning so that
-    // the inverse stays bounded even at a first step taken next to a singularity
-    const double mu = params_.mu;
-    const double l0 = params_.lambda0;
-    const double lam_ratio = rho < mu ? l0 * s1 * s1 * (1 - rho / mu) * (1 - rho / mu) : 0.0;
-    const double t = (sigma(r - 1) / s1) * (sigma(r - 1) / s1);
-    const double lam_cond = t < l0 ? l0 * s1 * s1 * (1 - t / l0) * (1 - t / l0) : 0.0;
-    lam = std::max(lam_ratio, lam_cond);
-    last_conditioning_ = r < sigma.size() ? 0.0 : t;
-
-    // task part in weighted coordinates: y = V_r diag(sigma / (sigma^2 + lambda)) U_r^T xdot.
-    // With A = Js (m <= n): U_i = w_i, V_i = g_i / sigma_i; with A = Js^T the other way round,
-    // so either way the i-th term is g_i (g_i or w_i . xdot) / (sigma_i^2 + lambda) or
-    // w_i (g_i . xdot) / (sigma_i^2 + lambda)
-    const bool wide = m <= n;
-    const Eigen::Index len = g_.rows(), k = w_.rows();
-    // (the columns of V, g_i or w_i, have n entries)
-    y_.setZero(n);
-    for (Eigen::Index i = 0; i < r; ++i) {
-      const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-      const double* gc = g_.data() + c * len;
-      const double* wc = w_.data() + c * k;
-      const double inv = 1 / (sigma(i) * sigma(i) + lam);
-      if (wide) add_scaled<N>(dot<M>(wc, xdot.data(), m) * inv, gc, y_.data(), n);
-      else add_scaled<N>(dot<M>(gc, xdot.data(), m) * inv, wc, y_.data(), n);
-    }
-
-    // P = I - V_r V_r^T
-    if (avoid) {
-      tmp_k_.resize(r);
-      for (Eigen::Index i = 0; i < r; ++i) {
-        const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-        tmp_k_(i) = wide ? dot<N>(g_.data() + c * len, grad_.data(), n) / (sigma(i) * sigma(i))
-                         : dot<N>(w_.data() + c * k, grad_.data(), n);
-      }
-      for (Eigen::Index i = 0; i < r; ++i) {
-        const Eigen::Index c = order_[static_cast<std::size_t>(i)];
-        add_scaled<N>(-tmp_k_(i), wide ? g_.data() + c * len : w_.data() + c * k, grad_.data(), n);
-      }
-      add_scaled<N>(-params_.gradient_step_size, grad_.data(), y_.data(), n);
-    }
+// y -= k P S grad H with P = I - V_r V_r^T
+template <int N>
+void SriSolver::avoid_limits_in_null_space(Eigen::Index r, bool wide) {
+  const Eigen::Index n = y_.size(), len = g_.rows(), k = w_.rows();
+  const auto& sigma = sigma_;
+  tmp_k_.resize(r);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+    tmp_k_(i) = wide ? dot<N>(g_.data() + c * len, grad_.data(), n) / (sigma(i) * sigma(i))
+                     : dot<N>(w_.data() + c * k, grad_.data(), n);
   }
+  for (Eigen::Index i = 0; i < r; ++i) {
+    const Eigen::Index c = order_[static_cast<std::size_t>(i)];
+    add_scaled<N>(-tmp_k_(i), wide ? g_.data() + c * len : w_.data() + c * k, grad_.data(), n);
+  }
+  add_scaled<N>(-params_.gradient_step_size, grad_.data(), y_.data(), n);
+}
 
-  // back to joint coordinates, then one common factor so no joint exceeds its speed limit
+// back to joint coordinates, then one common factor vs so no joint exceeds its speed limit;
+// false when the result overflowed
+bool SriSolver::joint_velocities(Eigen::Index n, double& vs) {
   result_.qdot.resize(n);
   double* qdot = result_.qdot.data();
   const double* qdot_max = joints_.qdot_max.data();
-  double vs = 1;
+  vs = 1;
   for (Eigen::Index j = 0; j < n; ++j) {
     const double v = scale_(j) * y_(j);
     qdot[j] = v;
@@ -434,9 +471,16 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
     qdot[j] *= vs;
     non_finite += qdot[j] * 0.0;
   }
-  if (non_finite != 0) return fail(SriStatus::NonFiniteResult, n);
+  return non_finite == 0;
+}
 
-  // rate = |J qdot|
+// rate = |J qdot|
+template <int M>
+double SriSolver::task_rate(const Eigen::Ref<const Eigen::MatrixXd>& J) {
+  const Eigen::Index n = J.cols(), m = M > 0 ? M : J.rows();
+  const double* jd = J.data();
+  const Eigen::Index stride = J.outerStride();
+  const double* qdot = result_.qdot.data();
   double rate2 = 0;
   if constexpr (M > 0) {
     Fixed<M> jq = Fixed<M>::Zero();
@@ -452,21 +496,15 @@ const SriResult& SriController::solve_sized(const Eigen::Ref<const Eigen::Matrix
     }
     rate2 = dot(jq, jq, m);
   }
-  result_.manipulability = w;
-  result_.lambda = lam;
-  result_.velocity_scale = vs;
-  result_.rate = std::sqrt(rate2);
-  result_.rank = static_cast<int>(r);
-  result_.status = SriStatus::Ok;
-  return result_;
+  return std::sqrt(rate2);
 }
 
-double SriController::reference_with(Eigen::Index rows, Eigen::Index rank, double w) const {
+double SriSolver::reference_with(Eigen::Index rows, Eigen::Index rank, double w) const {
   // a different task (rows) or rank is a different manipulability: the reference starts over
   return rows != last_rows_ || rank != last_rank_ ? w : std::max(w_ref_, w);
 }
 
-double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w) {
+double SriSolver::reference_manipulability(Eigen::Index rows, Eigen::Index rank, double w) {
   w_ref_ = reference_with(rows, rank, w);
   last_rows_ = rows;
   last_rank_ = rank;
@@ -474,7 +512,7 @@ double SriController::reference_manipulability(Eigen::Index rows, Eigen::Index r
 }
 
 template <int M, int N>
-bool SriController::solve_well_conditioned(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
+bool SriSolver::solve_well_conditioned(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
   constexpr int kKnown = known_min(M, N);
   if constexpr (kKnown > 0 && kKnown <= kFastMaxRows) {
     return solve_gram<kKnown, known_max(M, N)>(xdot, avoid, w, r);
@@ -492,7 +530,7 @@ bool SriController::solve_well_conditioned(const double* xdot, bool avoid, doubl
 }
 
 template <int K, int Len>
-bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
+bool SriSolver::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
   static_assert(K >= 1 && K <= kFastMaxRows, "the Gram path is for one end effector");
   const Eigen::Index m = js_.rows(), n = js_.cols();
   const Eigen::Index len = Len > 0 ? Len : std::max(m, n);
@@ -573,7 +611,7 @@ bool SriController::solve_gram(const double* xdot, bool avoid, double& w, Eigen:
 }
 
 template <int M, int N>
-void SriController::decompose() {
+void SriSolver::decompose() {
   constexpr int kKnown = known_min(M, N);
   if constexpr (kKnown > 0) {
     decompose_sized<kKnown, known_max(M, N)>();
@@ -591,7 +629,7 @@ void SriController::decompose() {
 }
 
 template <int K, int Len>
-void SriController::decompose_sized() {
+void SriSolver::decompose_sized() {
   const Eigen::Index m = js_.rows(), n = js_.cols();
   // Hestenes: rotate pairs of columns of G = A^T W until all are orthogonal; then
   // A = W diag(|g_i|) (g_i / |g_i|)^T. A is Js, or Js^T when there are fewer DOFs than rows, so
@@ -600,19 +638,36 @@ void SriController::decompose_sized() {
   // Jacobian moves little per step, so starting from the last W a few sweeps finish it (from the
   // identity it takes about six). Columns are contiguous and their squared norms are kept up to
   // date while rotating, so a pair that is already orthogonal costs one dot product.
+  const Eigen::Index k = K > 0 ? K : std::min(m, n);
+  assert(std::min(m, n) == k && std::max(m, n) == (Len > 0 ? Len : std::max(m, n)));
+  if (w_.rows() != k) w_.setIdentity(k, k);
+  start_columns<K, Len>();
+  // a sweep visits every pair once, in rounds of pairs that share no column (jacobi_rounds): a
+  // round's rotations are independent, so their chains of a dot product, a division and square
+  // roots run side by side instead of each waiting for the one before
+  if (round_k_ != k) {
+    round_pairs_ = jacobi_rounds(k);
+    round_k_ = k;
+  }
+  turns_.resize(static_cast<std::size_t>(k / 2));
+  for (int sweep = 0; sweep < kMaxSweeps && k / 2 > 0; ++sweep) {
+    if (!jacobi_sweep<K, Len>()) break;
+  }
+  sort_singular_values();
+}
+
+// G = Js^T W (Js W with fewer DOFs than rows) and the squared norms of its columns
+template <int K, int Len>
+void SriSolver::start_columns() {
+  const Eigen::Index m = js_.rows(), n = js_.cols();
   const bool wide = m <= n;
   const Eigen::Index k = K > 0 ? K : std::min(m, n), len = Len > 0 ? Len : std::max(m, n);
-  assert(std::min(m, n) == k && std::max(m, n) == len);
-  if (w_.rows() != k) w_.setIdentity(k, k);
   g_.resize(len, k);
   norm2_.resize(k);
   const double* js = js_.data();
-  double* const g = g_.data();
-  double* const wm = w_.data();
-  double* const norm2 = norm2_.data();
   for (Eigen::Index i = 0; i < k; ++i) {
-    double* gi = g + i * len;
-    const double* wi = wm + i * k;
+    double* gi = g_.data() + i * len;
+    const double* wi = w_.data() + i * k;
     if (wide) {
       // g_i = Js^T w_i: one dot product per DOF (Js is k x len)
       for (Eigen::Index j = 0; j < len; ++j) gi[j] = dot<K>(js + j * k, wi, k);
@@ -625,75 +680,86 @@ void SriController::decompose_sized() {
         for (Eigen::Index a = 0; a < len; ++a) gi[a] += col[a] * x;
       }
     }
-    norm2[i] = dot<Len>(gi, gi, len);
+    norm2_[i] = dot<Len>(gi, gi, len);
   }
-  // a sweep visits every pair once, in rounds of pairs that share no column (jacobi_rounds): a
-  // round's rotations are independent, so their chains of a dot product, a division and square
-  // roots run side by side instead of each waiting for the one before
-  if (round_k_ != k) {
-    round_pairs_ = jacobi_rounds(k);
-    round_k_ = k;
+}
+
+namespace {
+
+// the rotation that zeroes the inner product c of two columns of squared norms a and b: the
+// smaller root t of t^2 + 2 zeta t - 1 = 0, zeta = (b - a) / 2c. Warm-started rotations are
+// small: there t = t0 (1 - t0^2), t0 = c / (b - a), and cos = 1 - t^2/2 + 3t^4/8 are exact to
+// rounding, and save the square roots.
+void jacobi_turn(double c, double a, double b, double& cs, double& sn) {
+  double t;
+  const double d = b - a;
+  if (std::abs(d) > 1e4 * std::abs(c)) {
+    const double t0 = c / d;
+    t = t0 * (1 - t0 * t0);
+    const double t2 = t * t;
+    cs = 1 - t2 * (0.5 - 0.375 * t2);
+  } else {
+    const double zeta = d / (2 * c);
+    t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+    cs = 1 / std::sqrt(1 + t * t);
   }
-  const std::size_t per_round = static_cast<std::size_t>(k / 2);
-  turns_.resize(per_round);
-  for (int sweep = 0; sweep < kMaxSweeps && per_round > 0; ++sweep) {
-    bool rotated = false;
-    // A column of G = A^T W has norm |A^T w_i| >= sigma_k, so one below kNoiseColumn times the
-    // largest (<= sigma_1) exists only when sigma_k < 1e-11 sigma_1: a rank deficiency, whose
-    // singular values count as exact zeros anyway. Such a column is rounding noise; set to zero
-    // (a change of Js of that size) it is done with. Rotated, it came back as new noise nearly
-    // parallel to a signal column, for another eight or ten sweeps until it underflowed.
-    double largest = 0;
-    for (Eigen::Index i = 0; i < k; ++i) largest = std::max(largest, norm2[i]);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      if (norm2[i] == 0 || !(norm2[i] < kNoiseColumn * kNoiseColumn * largest)) continue;
-      for (Eigen::Index a = 0; a < len; ++a) g[a + i * len] = 0;
-      norm2[i] = 0;
+  sn = cs * t;
+}
+
+}  // namespace
+
+// one sweep over every pair of columns; false when no pair needed a rotation
+template <int K, int Len>
+bool SriSolver::jacobi_sweep() {
+  const Eigen::Index k = K > 0 ? K : g_.cols(), len = Len > 0 ? Len : g_.rows();
+  double* const g = g_.data();
+  double* const wm = w_.data();
+  double* const norm2 = norm2_.data();
+  const std::size_t per_round = turns_.size();
+  bool rotated = false;
+  // A column of G = A^T W has norm |A^T w_i| >= sigma_k, so one below kNoiseColumn times the
+  // largest (<= sigma_1) exists only when sigma_k < 1e-11 sigma_1: a rank deficiency, whose
+  // singular values count as exact zeros anyway. Such a column is rounding noise; set to zero
+  // (a change of Js of that size) it is done with. Rotated, it came back as new noise nearly
+  // parallel to a signal column, for another eight or ten sweeps until it underflowed.
+  double largest = 0;
+  for (Eigen::Index i = 0; i < k; ++i) largest = std::max(largest, norm2[i]);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    if (norm2[i] == 0 || !(norm2[i] < kNoiseColumn * kNoiseColumn * largest)) continue;
+    for (Eigen::Index a = 0; a < len; ++a) g[a + i * len] = 0;
+    norm2[i] = 0;
+  }
+  for (std::size_t first = 0; first < round_pairs_.size(); first += per_round) {
+    const JacobiPair* pairs = round_pairs_.data() + first;
+    for (std::size_t p = 0; p < per_round; ++p) {
+      const Eigen::Index i = pairs[p].first, j = pairs[p].second;
+      const double c = dot<Len>(g + i * len, g + j * len, len);
+      const double a = norm2[i], b = norm2[j];
+      // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
+      JacobiTurn& turn = turns_[p];
+      turn.on = c * c > kOrthoTol * kOrthoTol * a * b;
+      if (turn.on) jacobi_turn(c, a, b, turn.cs, turn.sn);
     }
-    for (std::size_t first = 0; first < round_pairs_.size(); first += per_round) {
-      const JacobiPair* pairs = round_pairs_.data() + first;
-      for (std::size_t p = 0; p < per_round; ++p) {
-        const Eigen::Index i = pairs[p].first, j = pairs[p].second;
-        const double c = dot<Len>(g + i * len, g + j * len, len);
-        const double a = norm2[i], b = norm2[j];
-        // (overflowing a b means no rotation, as |c| > tol sqrt(a b) would)
-        JacobiTurn& turn = turns_[p];
-        turn.on = c * c > kOrthoTol * kOrthoTol * a * b;
-        if (!turn.on) continue;
-        // the smaller root t of t^2 + 2 zeta t - 1 = 0, zeta = (b - a) / 2c, zeroes the pair's
-        // inner product. Warm-started rotations are small: there t = t0 (1 - t0^2), t0 = c / (b - a),
-        // and cos = 1 - t^2/2 + 3t^4/8 are exact to rounding, and save the square roots.
-        double t, cs;
-        const double d = b - a;
-        if (std::abs(d) > 1e4 * std::abs(c)) {
-          const double t0 = c / d;
-          t = t0 * (1 - t0 * t0);
-          const double t2 = t * t;
-          cs = 1 - t2 * (0.5 - 0.375 * t2);
-        } else {
-          const double zeta = d / (2 * c);
-          t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
-          cs = 1 / std::sqrt(1 + t * t);
-        }
-        turn.cs = cs;
-        turn.sn = cs * t;
-      }
-      for (std::size_t p = 0; p < per_round; ++p) {
-        const JacobiTurn& turn = turns_[p];
-        if (!turn.on) continue;
-        rotated = true;
-        const Eigen::Index i = pairs[p].first, j = pairs[p].second;
-        double* gi = g + i * len;
-        double* gj = g + j * len;
-        rotate<Len>(gi, gj, len, turn.cs, turn.sn);
-        norm2[i] = dot<Len>(gi, gi, len);
-        norm2[j] = dot<Len>(gj, gj, len);
-        rotate<K>(wm + i * k, wm + j * k, k, turn.cs, turn.sn);
-      }
+    for (std::size_t p = 0; p < per_round; ++p) {
+      const JacobiTurn& turn = turns_[p];
+      if (!turn.on) continue;
+      rotated = true;
+      const Eigen::Index i = pairs[p].first, j = pairs[p].second;
+      double* gi = g + i * len;
+      double* gj = g + j * len;
+      rotate<Len>(gi, gj, len, turn.cs, turn.sn);
+      norm2[i] = dot<Len>(gi, gi, len);
+      norm2[j] = dot<Len>(gj, gj, len);
+      rotate<K>(wm + i * k, wm + j * k, k, turn.cs, turn.sn);
     }
-    if (!rotated) break;
   }
-  // columns by decreasing norm, ties in index order (insertion: k is small)
+  return rotated;
+}
+
+// columns by decreasing norm, ties in index order (insertion: k is small), and sigma_
+void SriSolver::sort_singular_values() {
+  const Eigen::Index k = norm2_.size();
+  const double* norm2 = norm2_.data();
   order_.resize(static_cast<std::size_t>(k));
   for (Eigen::Index i = 0; i < k; ++i) {
     std::size_t p = static_cast<std::size_t>(i);
@@ -723,5 +789,26 @@ bool StuckDetector::update(double rate, bool path_done) {
   if (still_ < window_) ++still_;
   return still_ >= window_;
 }
+
+SriController::SriController(const SriParams& params, SriJoints joints, const SriCosts& costs)
+    : solver_(std::make_unique<SriSolver>(params, std::move(joints), costs)) {}
+SriController::~SriController() = default;
+SriController::SriController(const SriController& other) : solver_(std::make_unique<SriSolver>(*other.solver_)) {}
+SriController& SriController::operator=(const SriController& other) {
+  *solver_ = *other.solver_;
+  return *this;
+}
+SriController::SriController(SriController&&) noexcept = default;
+SriController& SriController::operator=(SriController&&) noexcept = default;
+
+const SriResult& SriController::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                      const Eigen::Ref<const Eigen::VectorXd>& xdot,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q) {
+  return solver_->solve(J, xdot, q);
+}
+void SriController::set_mode(SriMode m) { solver_->set_mode(m); }
+SriMode SriController::mode() const { return solver_->mode(); }
+void SriController::reset() { solver_->reset(); }
+const SriParams& SriController::params() const { return solver_->params(); }
 
 }  // namespace d2k

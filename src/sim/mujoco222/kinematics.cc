@@ -2,11 +2,14 @@
 // mj_jac (engine_support.c). Every product below is written in the order MuJoCo's vector
 // functions (engine_util_spatial.c, engine_util_blas.c) take, so that each result is the same
 // double (tests/sim/kinematics_test.cc holds them equal bit for bit); inline, so a body costs
-// its arithmetic rather than twenty library calls.
+// its arithmetic rather than twenty library calls. One side of the MuJoCo version seam
+// (src/sim/mujoco_seam.h); -DD2K_MUJOCO_FUNCTIONS=ON builds src/sim/mujoco_functions/ instead.
 #include "d2k/sim/kinematics.h"
 
 #include <Eigen/Core>
 #include <cmath>
+
+static_assert(mjVERSION_HEADER == 222, "these mirror MuJoCo 2.2.2's internals: configure with -DD2K_MUJOCO_FUNCTIONS=ON");
 
 namespace d2k {
 namespace {
@@ -162,6 +165,47 @@ namespace {
   cross(res + 3, axis, offset);
 }
 
+// the body frame (pos, quat) moved by joint j, whose axis and anchor it writes
+[[gnu::always_inline]] inline void move_by_joint(const mjModel* m, mjData* d, int j, mjtNum* pos, mjtNum* quat) {
+  const int adr = m->jnt_qposadr[j], type = m->jnt_type[j];
+  mjtNum* axis = d->xaxis + 3 * j;
+  mjtNum* anchor = d->xanchor + 3 * j;
+  const mjtNum* at = m->jnt_pos + 3 * j;  // the anchor in the body frame
+  // (most joints sit at their body's origin: turning a zero vector gives +0, and adding
+  // +0 is all that is left of the sums below, -0 becoming +0 as it does in MuJoCo's)
+  const bool centred = at[0] == 0 && at[1] == 0 && at[2] == 0;
+  rotate_by_quat(axis, quat, m->jnt_axis + 3 * j);
+  if (centred) {
+    for (int k = 0; k < 3; ++k) anchor[k] = pos[k] + 0.0;
+  } else {
+    rotate_by_quat(anchor, quat, at);
+    for (int k = 0; k < 3; ++k) anchor[k] += pos[k];
+  }
+  if (type == mjJNT_SLIDE) {
+    const mjtNum shift = d->qpos[adr] - m->qpos0[adr];
+    for (int k = 0; k < 3; ++k) pos[k] += axis[k] * shift;
+  } else if (type == mjJNT_BALL || type == mjJNT_HINGE) {
+    mjtNum local[4], turned[4];
+    if (type == mjJNT_BALL) {
+      for (int k = 0; k < 4; ++k) local[k] = d->qpos[adr + k];
+    } else {
+      axis_angle_quat(local, m->jnt_axis + 3 * j, d->qpos[adr] - m->qpos0[adr]);
+    }
+    quat_product(turned, quat, local);
+    for (int k = 0; k < 4; ++k) quat[k] = turned[k];
+    // keep the anchor where it was: the body turned about it, not about its origin
+    if (centred) {
+      for (int k = 0; k < 3; ++k) pos[k] += 0.0;
+    } else {
+      mjtNum arm[3];
+      rotate_by_quat(arm, quat, at);
+      for (int k = 0; k < 3; ++k) pos[k] += (anchor[k] - pos[k]) - arm[k];
+    }
+  } else {
+    mju_error_i("body_kinematics: a free joint that is not its body's only joint (%d)", j);
+  }
+}
+
 // the frame of body b from its parent's frame and its joints
 [[gnu::always_inline]] inline void place_body(const mjModel* m, mjData* d, int b) {
   mjtNum pos[3], quat[4];
@@ -183,45 +227,7 @@ namespace {
     for (int k = 0; k < 3; ++k) pos[k] += d->xpos[3 * parent + k];
     quat_product(quat, d->xquat + 4 * parent, turn);
     // then each joint in turn, about its anchor
-    for (int j = first; j < first + m->body_jntnum[b]; ++j) {
-      const int adr = m->jnt_qposadr[j], type = m->jnt_type[j];
-      mjtNum* axis = d->xaxis + 3 * j;
-      mjtNum* anchor = d->xanchor + 3 * j;
-      const mjtNum* at = m->jnt_pos + 3 * j;  // the anchor in the body frame
-      // (most joints sit at their body's origin: turning a zero vector gives +0, and adding
-      // +0 is all that is left of the sums below, -0 becoming +0 as it does in MuJoCo's)
-      const bool centred = at[0] == 0 && at[1] == 0 && at[2] == 0;
-      rotate_by_quat(axis, quat, m->jnt_axis + 3 * j);
-      if (centred) {
-        for (int k = 0; k < 3; ++k) anchor[k] = pos[k] + 0.0;
-      } else {
-        rotate_by_quat(anchor, quat, at);
-        for (int k = 0; k < 3; ++k) anchor[k] += pos[k];
-      }
-      if (type == mjJNT_SLIDE) {
-        const mjtNum shift = d->qpos[adr] - m->qpos0[adr];
-        for (int k = 0; k < 3; ++k) pos[k] += axis[k] * shift;
-      } else if (type == mjJNT_BALL || type == mjJNT_HINGE) {
-        mjtNum local[4], turned[4];
-        if (type == mjJNT_BALL) {
-          for (int k = 0; k < 4; ++k) local[k] = d->qpos[adr + k];
-        } else {
-          axis_angle_quat(local, m->jnt_axis + 3 * j, d->qpos[adr] - m->qpos0[adr]);
-        }
-        quat_product(turned, quat, local);
-        for (int k = 0; k < 4; ++k) quat[k] = turned[k];
-        // keep the anchor where it was: the body turned about it, not about its origin
-        if (centred) {
-          for (int k = 0; k < 3; ++k) pos[k] += 0.0;
-        } else {
-          mjtNum arm[3];
-          rotate_by_quat(arm, quat, at);
-          for (int k = 0; k < 3; ++k) pos[k] += (anchor[k] - pos[k]) - arm[k];
-        }
-      } else {
-        mju_error_i("body_kinematics: a free joint that is not its body's only joint (%d)", j);
-      }
-    }
+    for (int j = first; j < first + m->body_jntnum[b]; ++j) move_by_joint(m, d, j, pos, quat);
   }
   normalize_quat(quat);
   for (int k = 0; k < 4; ++k) d->xquat[4 * b + k] = quat[k];
@@ -253,18 +259,17 @@ void body_kinematics(const mjModel* m, mjData* d) {
                   d->site_xpos + 3 * s, d->site_xmat + 9 * s);
 }
 
-#if defined(__x86_64__)
-__attribute__((target_clones("avx", "default")))
-#endif
-void com_positions(const mjModel* m, mjData* d) {
+namespace {
+
+// subtree_com: children before parents, mass-weighted sums of centres, each handed on before
+// it becomes a centre. x and y are added as a pair, z alone, everywhere: a pair loaded from two
+// scalar stores stalls on store forwarding, every body.
+[[gnu::always_inline]] inline void subtree_centres(const mjModel* m, mjData* d) {
   const int nbody = m->nbody;
   mjMARKSTACK;
   mjtNum* mass = mj_stackAlloc(d, nbody);  // of each subtree (kg)
   for (int b = 0; b < nbody; ++b) mass[b] = 0;
   for (int k = 0; k < 3 * nbody; ++k) d->subtree_com[k] = 0;
-  // children before parents: mass-weighted sums of centres, each handed on before it becomes
-  // a centre. x and y are added as a pair, z alone, everywhere: a pair loaded from two scalar
-  // stores stalls on store forwarding, every body.
   for (int b = nbody - 1; b >= 0; --b) {
     mjtNum* com = d->subtree_com + 3 * b;
     const mjtNum* at = d->xipos + 3 * b;
@@ -288,44 +293,56 @@ void com_positions(const mjModel* m, mjData* d) {
     }
   }
   mjFREESTACK;
-  for (int b = 1; b < nbody; ++b) {
+}
+
+// cdof of joint j: its motion DOFs at the centre of its root's subtree
+[[gnu::always_inline]] inline void motion_dofs(const mjModel* m, mjData* d, int j) {
+  mjtNum* dof = d->cdof + 6 * m->jnt_dofadr[j];
+  const int body = m->jnt_bodyid[j];
+  const mjtNum* root = d->subtree_com + 3 * m->body_rootid[body];
+  const mjtNum* anchor = d->xanchor + 3 * j;
+  const mjtNum offset[3] = {root[0] - anchor[0], root[1] - anchor[1], root[2] - anchor[2]};
+  switch (m->jnt_type[j]) {
+    case mjJNT_FREE:
+      // three world translations, then three turns as for a ball
+      for (int k = 0; k < 18; ++k) dof[k] = 0;
+      for (int k = 0; k < 3; ++k) dof[3 + 7 * k] = 1;
+      dof += 18;
+      [[fallthrough]];
+    case mjJNT_BALL:
+      // about the body's own axes (the columns of its frame)
+      for (int k = 0; k < 3; ++k) {
+        const mjtNum* R = d->xmat + 9 * body;
+        const mjtNum axis[3] = {R[k], R[k + 3], R[k + 6]};
+        rotation_dof(dof + 6 * k, axis, offset);
+      }
+      break;
+    case mjJNT_SLIDE:
+      for (int k = 0; k < 3; ++k) {
+        dof[k] = 0;
+        dof[3 + k] = d->xaxis[3 * j + k];
+      }
+      break;
+    case mjJNT_HINGE:
+      rotation_dof(dof, d->xaxis + 3 * j, offset);
+      break;
+  }
+}
+
+}  // namespace
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx", "default")))
+#endif
+void com_positions(const mjModel* m, mjData* d) {
+  subtree_centres(m, d);
+  for (int b = 1; b < m->nbody; ++b) {
     const mjtNum* root = d->subtree_com + 3 * m->body_rootid[b];
     const mjtNum* at = d->xipos + 3 * b;
     const mjtNum dif[3] = {at[0] - root[0], at[1] - root[1], at[2] - root[2]};
     inertia_at(d->cinert + 10 * b, m->body_inertia + 3 * b, d->ximat + 9 * b, dif, m->body_mass[b]);
   }
-  for (int j = 0; j < m->njnt; ++j) {
-    mjtNum* dof = d->cdof + 6 * m->jnt_dofadr[j];
-    const int body = m->jnt_bodyid[j];
-    const mjtNum* root = d->subtree_com + 3 * m->body_rootid[body];
-    const mjtNum* anchor = d->xanchor + 3 * j;
-    const mjtNum offset[3] = {root[0] - anchor[0], root[1] - anchor[1], root[2] - anchor[2]};
-    switch (m->jnt_type[j]) {
-      case mjJNT_FREE:
-        // three world translations, then three turns as for a ball
-        for (int k = 0; k < 18; ++k) dof[k] = 0;
-        for (int k = 0; k < 3; ++k) dof[3 + 7 * k] = 1;
-        dof += 18;
-        [[fallthrough]];
-      case mjJNT_BALL:
-        // about the body's own axes (the columns of its frame)
-        for (int k = 0; k < 3; ++k) {
-          const mjtNum* R = d->xmat + 9 * body;
-          const mjtNum axis[3] = {R[k], R[k + 3], R[k + 6]};
-          rotation_dof(dof + 6 * k, axis, offset);
-        }
-        break;
-      case mjJNT_SLIDE:
-        for (int k = 0; k < 3; ++k) {
-          dof[k] = 0;
-          dof[3 + k] = d->xaxis[3 * j + k];
-        }
-        break;
-      case mjJNT_HINGE:
-        rotation_dof(dof, d->xaxis + 3 * j, offset);
-        break;
-    }
-  }
+  for (int j = 0; j < m->njnt; ++j) motion_dofs(m, d, j);
 }
 
 void site_jacobian(const mjModel* m, const mjData* d, int site, mjtNum* jac, int ld) {

@@ -532,24 +532,41 @@ bool SriSolver::solve_well_conditioned(const double* xdot, bool avoid, double& w
 template <int K, int Len>
 bool SriSolver::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r) {
   static_assert(K >= 1 && K <= kFastMaxRows, "the Gram path is for one end effector");
+  const Eigen::Index m = js_.rows();
+  double l[K * K], inverse[K];
+  if (!factor_gram<K, Len>(l, inverse)) return false;
+  // w = sqrt(det G) = prod of sqrt(D_i) (a root each, so the product cannot overflow before w does)
+  double wk = 1;
+  for (int i = 0; i < K; ++i) wk *= std::sqrt(l[i + i * K]);
+  // damping by the manipulability ratio needs sigma_1: left to the SVD
+  if (wk / reference_with(m, K, wk) < params_.mu) return false;
+  reference_manipulability(m, K, wk);
+  w = wk;
+  r = K;
+  solve_by_factor<K, Len>(l, inverse, xdot, avoid);
+  return true;
+}
+
+// the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
+// G = Js^T Js (n x n); either has the squared singular values of Js. Its L D L^T factor (lower
+// triangle of l, with D on its diagonal, and 1 / D in inverse) when Js is certainly well
+// conditioned: sigma_k^2 / sigma_1^2 >= c when G - c |G|_inf I is positive definite
+// (|G|_inf >= sigma_1^2); then there is no conditioning damping, and the rank is k. Both
+// factors at once: the shifted G in the first of each pair, G in the second. False otherwise
+template <int K, int Len>
+bool SriSolver::factor_gram(double* l, double* inverse) {
   const Eigen::Index m = js_.rows(), n = js_.cols();
   const Eigen::Index len = Len > 0 ? Len : std::max(m, n);
   assert(std::min(m, n) == K && std::max(m, n) == len);
   const double* js = js_.data();
-  // the smaller Gram matrix: G = Js Js^T (m x m) with at least as many DOFs as rows, else
-  // G = Js^T Js (n x n); either has the squared singular values of Js. Lower triangle only.
-  const bool wide = m <= n;
-  double gram[K * K];
-  if (wide) {
+  double* const gram = l;
+  if (m <= n) {
     gram_lower<K>(js, len, gram);
   } else {
     for (int b = 0; b < K; ++b) {
       for (int a = b; a < K; ++a) gram[a + b * K] = dot<Len>(js + a * len, js + b * len, len);
     }
   }
-  // sigma_k^2 / sigma_1^2 >= c certainly when G - c |G|_inf I is positive definite
-  // (|G|_inf >= sigma_1^2): then there is no conditioning damping, and the rank is k. Both
-  // factors at once: the shifted G in the first of each pair, G in the second
   double norm_inf = 0;
   for (int a = 0; a < K; ++a) {
     double row = 0;
@@ -563,24 +580,22 @@ bool SriSolver::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Ind
   }
   Eigen::Array2d inverse_pairs[K];
   if (!ldl_pair_in_place<K>(pairs, inverse_pairs)) return false;
-  double* const l = gram;
-  double inverse[K];
   for (int b = 0; b < K; ++b) {
     for (int a = b; a < K; ++a) l[a + b * K] = pairs[a + b * K](1);
     inverse[b] = inverse_pairs[b](1);
   }
-  // w = sqrt(det G) = prod of sqrt(D_i) (a root each, so the product cannot overflow before w does)
-  double wk = 1;
-  for (int i = 0; i < K; ++i) wk *= std::sqrt(l[i + i * K]);
-  // damping by the manipulability ratio needs sigma_1: left to the SVD
-  if (wk / reference_with(m, K, wk) < params_.mu) return false;
-  reference_manipulability(m, K, wk);
-  w = wk;
-  r = K;
+  return true;
+}
+
+// y_ from the factor of G: right-hand sides in pairs, xdot (or Js^T xdot) first, Js S grad H second
+template <int K, int Len>
+void SriSolver::solve_by_factor(const double* l, const double* inverse, const double* xdot, bool avoid) {
+  const Eigen::Index m = js_.rows(), n = js_.cols();
+  const Eigen::Index len = Len > 0 ? Len : std::max(m, n);
+  const double* js = js_.data();
   y_.resize(n);
-  // right-hand sides in pairs: xdot (or Js^T xdot) first, Js S grad H second
   Eigen::Array2d z[K];
-  if (wide) {
+  if (m <= n) {
     // y = Js^T G^-1 xdot, the pseudo-inverse; P = I - Js^T G^-1 Js
     for (int a = 0; a < K; ++a) z[a] = Eigen::Array2d(xdot[a], 0.0);
     if (avoid) {
@@ -607,7 +622,6 @@ bool SriSolver::solve_gram(const double* xdot, bool avoid, double& w, Eigen::Ind
     ldl_solve_pair<K>(l, inverse, z);
     for (int a = 0; a < K; ++a) y_(a) = z[a](0);
   }
-  return true;
 }
 
 template <int M, int N>

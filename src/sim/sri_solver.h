@@ -67,6 +67,10 @@ class SriSolver {
   // Len = max(m, n) when > 0): the loops over it unroll
   template <int K, int Len>
   bool solve_gram(const double* xdot, bool avoid, double& w, Eigen::Index& r);
+  template <int K, int Len>
+  bool factor_gram(double* l, double* inverse);
+  template <int K, int Len>
+  void solve_by_factor(const double* l, const double* inverse, const double* xdot, bool avoid);
   // w_ref after taking in w (forgotten first when the rows or the rank changed), without and
   // with keeping it
   double reference_with(Eigen::Index rows, Eigen::Index rank, double w) const;

@@ -19,6 +19,9 @@ int maxIndividuals = 6000;
 int minLimit = 150;
 int stageLimit = 300;
 int debugLimit = 1200;   // the default run: about a minute on two cores
+// arm_path's GA settings (docs/synthesis-quality.md): twice Darwin2K's parameter mutation
+// rate, and a MAX saturation term that doubles for every 0.05 less (#metric3)
+double paramMutationRate = 0.05;
 
 int numFilters = 3;
 int numMetrics = 8;
@@ -79,7 +82,7 @@ char name[] = "actuatorSaturationMetric";
 enum mode = MAX;
 double min = 0;
 double max = 10;
-double afdi = -0.2;
+double afdi = -0.05;
 int priority = 1;
 char op[] = "<=";
 double thresh = 1;

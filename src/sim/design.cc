@@ -120,6 +120,15 @@ int xml_depth(const std::string& xml) {
   return deepest;
 }
 
+std::string model_mjcf(const Task& task, const Mechanism& mech) {
+  MjcfOptions scene = scene_options(task, mech, "d2k_design");
+  scene.textures = false;
+  scene.sensors = false;
+  scene.fitted_stack = true;
+  scene.kinematic_only = !task.dynamic;
+  return to_mjcf(mech, scene);
+}
+
 Design prepare_design(const Task& task, const Configuration& config, const ComponentDB& db, ModelCache* cache) {
   Design d;
   d.task = std::make_shared<const Task>(apply_task_params(task, config.task_params,
@@ -128,13 +137,8 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   d.mechanism = instantiate(config, db);
   const Mechanism& mech = d.mechanism;
   d.robot_mass = mech.total_mass();
-  MjcfOptions scene = scene_options(*d.task, mech, "d2k_design");
-  d.mjcf = to_mjcf(mech, scene);
-  scene.textures = false;
-  scene.sensors = false;
-  scene.fitted_stack = true;
-  scene.kinematic_only = !d.task->dynamic;
-  const std::string lean = to_mjcf(mech, scene);
+  d.mjcf = to_mjcf(mech, scene_options(*d.task, mech, "d2k_design"));
+  const std::string lean = model_mjcf(*d.task, mech);
   if (const int depth = xml_depth(lean); depth > kMaxMjcfDepth) {
     d.error = "the design nests its bodies " + std::to_string(depth) + " XML elements deep, more than the " +
               std::to_string(kMaxMjcfDepth) + " MuJoCo's XML reader accepts (a chain of at most " +

@@ -797,6 +797,7 @@ class Synthesizer {
     sum.stop = why;
     sum.seconds = elapsed();
     sum.evaluation_seconds = eval_seconds_;
+    sum.model_cache = cache_.stats();
     return sum;
   }
 

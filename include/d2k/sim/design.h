@@ -74,6 +74,10 @@ constexpr std::size_t kMaxPathMarkers = 1000;
 // the deepest element nesting of an XML text (the root element is 1)
 int xml_depth(const std::string& xml);
 
+// the text prepare_design compiles: the design in the task's scene without textures and
+// sensors, with buffers fitted to it (a model's mjcf() is this text)
+std::string model_mjcf(const Task& task, const Mechanism& mech);
+
 // instantiates, writes and compiles (through the cache when given) one design for a task;
 // a design over kMaxMjcfDepth comes back with model null and error saying so
 // @throws InputError for configurations that cannot be built (unknown types, bad parameters,

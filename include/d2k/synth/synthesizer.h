@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "d2k/mjcf/model_cache.h"
 #include "d2k/model/configuration.h"
 #include "d2k/sim/evaluation.h"
 #include "d2k/synth/individual.h"
@@ -92,6 +93,7 @@ struct SynthSummary {
   std::uint64_t pm_hash = 0;         // text_hash of the pm p-file's text
   std::string date;                  // when the run ended, UTC, ISO 8601 ("2026-12-21T18:02:11Z")
   std::vector<GroupCounts> groups;  // per requirement group, since the run (or its resume) began
+  ModelCacheStats model_cache;      // the session's compiles, patches and lock time (not written to files)
 };
 
 // runs the pm p-file (paths in it relative to its folder) and writes, in options.out_dir:

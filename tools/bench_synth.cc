@@ -3,6 +3,13 @@
 // same budget for the arm task, then the same comparison for the payload task.
 // usage: bench_synth [PM.p] [BUDGET] [PAYLOAD_PM.p] [PAYLOAD_BUDGET] [PAYLOAD_SEEDS]
 //   (defaults: tests/data/synth_run/pm.p, 160, tasks/payload_lift/pm.p, 600, 3)
+//
+// bench_synth --scaling [PM.p] [BUDGET]   (defaults: tasks/arm_path/pm_long.p, 3000)
+//   a run at 2 threads against the bare MuJoCo loop over the same designs and step counts
+//   (each design compiled by mj_loadXML, then stepped: mj_kinematics + mj_comPos +
+//   mj_jacSite for a kinematic task, mj_step for a dynamic one), also at 2 threads; the run at
+//   1 thread; the time the compile cache's mutex and MuJoCo's compiler mutex were held against
+//   the evaluation threads' time. The last three lines are the ratios.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -13,8 +20,20 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
+#include <chrono>
+#include <cstdlib>
+
+#include "d2k/io/component_db_file.h"
+#include "d2k/io/configuration_file.h"
 #include "d2k/io/input_error.h"
+#include "d2k/io/pfile.h"
+#include "d2k/model/instantiate.h"
 #include "d2k/report/run_log.h"
+#include "d2k/sim/design.h"
+#include "d2k/sim/evaluate.h"
+#include "d2k/synth/design_log.h"
 #include "d2k/synth/synthesizer.h"
 
 namespace {
@@ -28,6 +47,17 @@ struct PayloadFigures {
   double best_mass = NAN;  // kg, lightest such design
   double seconds = 0;
 };
+
+std::string load_average() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  char text[64] = "?";
+  if (f) {
+    if (!std::fgets(text, sizeof text, f)) text[0] = 0;
+    std::fclose(f);
+  }
+  std::string s(text);
+  return s.substr(0, s.find(' ', s.find(' ', s.find(' ') + 1) + 1));
+}
 
 PayloadFigures payload_figures(const std::string& log_file) {
   PayloadFigures f;
@@ -88,9 +118,126 @@ void print_payload(const char* who, const PayloadFigures& f) {
   else std::printf("\n");
 }
 
+// ---- --scaling -----------------------------------------------------------------------------
+
+// one evaluated design, as the bare loop replays it
+struct BareDesign {
+  std::string mjcf;  // the text the run compiled (or patched)
+  long steps = 0;    // the evaluation's steps
+  std::vector<std::string> sites;  // its tool sites, for the Jacobians
+  bool dynamic = false;
+};
+
+// every design of the run in run_dir, with its step count (an evaluation each, not timed)
+std::vector<BareDesign> run_designs(const std::string& pm, const std::string& run_dir) {
+  const d2k::PFile p = d2k::PFile::read(pm);
+  const std::string dir = std::filesystem::path(pm).parent_path().string() + "/";
+  const d2k::Task task = d2k::read_task(dir + p.get_string("", "evalParamFile"));
+  const d2k::ComponentDB db = d2k::read_component_db(dir + p.get_string("", "componentDBFilename"));
+  const std::vector<d2k::PopulationEntry> log = d2k::read_population(run_dir + "/" + d2k::kDesignLogName);
+  std::vector<BareDesign> out(log.size());
+  std::vector<d2k::Workspace> ws(2);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+  for (size_t i = 0; i < log.size(); ++i) {
+    try {
+      const d2k::Design d = d2k::prepare_design(task, log[i].config, db, nullptr);
+      if (!d.model) continue;
+      BareDesign& b = out[i];
+      b.mjcf = d.model->mjcf();
+      b.dynamic = d.task->dynamic;
+      b.steps = d2k::evaluate(d, ws[omp_get_thread_num()]).steps;
+      for (const auto& e : d.mechanism.end_effectors) b.sites.push_back(d.mechanism.bodies[e.body].sites[e.site].name);
+    } catch (const std::exception&) {
+      // a design that cannot be built costs the bare loop nothing
+    }
+  }
+  return out;
+}
+
+// the bare loop of one design: compiled by MuJoCo, stepped from its initial keyframe
+void bare_design(const BareDesign& b) {
+  if (b.mjcf.empty()) return;
+  const d2k::CompileResult r = d2k::compile_mjcf(b.mjcf);
+  if (!r.model) return;
+  const mjModel* m = r.model->get();
+  d2k::MjDataPtr data = r.model->make_data();
+  mjData* d = data.get();
+  if (m->nkey > 0) mj_resetDataKeyframe(m, d, 0);
+  if (b.dynamic) {
+    for (long s = 0; s < b.steps; ++s) mj_step(m, d);
+    return;
+  }
+  std::vector<int> sites;
+  for (const std::string& name : b.sites) sites.push_back(mj_name2id(m, mjOBJ_SITE, name.c_str()));
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  for (long s = 0; s < b.steps; ++s) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    for (int site : sites) mj_jacSite(m, d, jacp.data(), jacr.data(), site);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] += 1e-5;  // each step a new pose
+  }
+}
+
+double bare_seconds(const std::vector<BareDesign>& designs, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (size_t i = 0; i < designs.size(); ++i) bare_design(designs[i]);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+d2k::SynthSummary scaling_run(const std::string& pm, int threads, int budget, const std::string& out_dir) {
+  d2k::SynthOptions o;
+  o.threads = threads;
+  o.seed = 1;
+  o.progress = false;
+  o.budget = budget;
+  o.out_dir = out_dir;
+  std::filesystem::remove_all(out_dir);
+  return d2k::synthesize(pm, o);
+}
+
+void print_cache(const char* who, const d2k::SynthSummary& s) {
+  const d2k::ModelCacheStats& c = s.model_cache;
+  std::printf("%-22s %6.2f s  %7.1f evaluations/s  patched %llu, compiled %llu (of them refused by the patch %llu), "
+              "hits %llu; locks %.3f s, compiler %.3f s, patching %.3f s of %.2f s evaluating\n",
+              who, s.seconds, s.evaluations / s.seconds, static_cast<unsigned long long>(c.patched),
+              static_cast<unsigned long long>(c.compiled), static_cast<unsigned long long>(c.refused),
+              static_cast<unsigned long long>(c.hits), c.lock_seconds, c.compile_seconds, c.patch_seconds,
+              s.evaluation_seconds);
+}
+
+int scaling(int argc, char** argv) {
+  const std::string pm = argc > 2 ? argv[2] : D2K_DATA_DIR "/tasks/arm_path/pm_long.p";
+  const int budget = argc > 3 ? std::atoi(argv[3]) : 3000;
+  const std::string dir = (std::filesystem::temp_directory_path() / ("d2k_bench_scaling_" + std::to_string(::getpid()))).string();
+  std::printf("pm file: %s, budget %d evaluations (load: %s)\n", pm.c_str(), budget, load_average().c_str());
+  setenv("D2K_MODEL_PATCH", "0", 1);
+  const d2k::SynthSummary unpatched = scaling_run(pm, 2, budget, dir + "_unpatched");
+  unsetenv("D2K_MODEL_PATCH");
+  const d2k::SynthSummary one = scaling_run(pm, 1, budget, dir + "_1");
+  const d2k::SynthSummary two = scaling_run(pm, 2, budget, dir + "_2");
+  const std::vector<BareDesign> designs = run_designs(pm, dir + "_2");
+  const double bare = bare_seconds(designs, 2);
+  for (const std::string& d : {dir + "_unpatched", dir + "_1", dir + "_2"}) std::filesystem::remove_all(d);
+  print_cache("2 threads, no patching", unpatched);
+  print_cache("1 thread", one);
+  print_cache("2 threads", two);
+  long steps = 0;
+  for (const BareDesign& b : designs) steps += b.steps;
+  std::printf("bare MuJoCo loop, 2 threads: %.2f s for %zu designs, %ld steps (load: %s)\n", bare, designs.size(), steps,
+              load_average().c_str());
+  const d2k::ModelCacheStats& c = two.model_cache;
+  std::printf("synthesis/bare without patching: %.3f\n", unpatched.seconds / bare);
+  std::printf("synthesis/bare: %.3f\n", two.seconds / bare);
+  std::printf("threads 2/1: %.3f\n", one.seconds / two.seconds);
+  std::printf("serial share: %.2f %%\n", 100 * (c.lock_seconds + c.compile_seconds) / two.evaluation_seconds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--scaling") return scaling(argc, argv);
   const std::string pm = argc > 1 ? argv[1] : D2K_DATA_DIR "/tests/data/synth_run/pm.p";
   const int budget = argc > 2 ? std::atoi(argv[2]) : 160;
   const std::string payload_pm = argc > 3 ? argv[3] : D2K_DATA_DIR "/tasks/payload_lift/pm.p";

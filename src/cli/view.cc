@@ -35,7 +35,7 @@ int run_view(const Args& args) {
       std::cerr << "d2k view: MuJoCo rejected the generated model: " << design.error << "\n";
       return kFailed;
     }
-    content.model_xml = design.mjcf;
+    content.model_xml = export_mjcf(design);
     content.title += " on " + std::filesystem::path(o.get("--task")).filename().string();
     if (!o.values.count("--record")) {
       Workspace ws;

@@ -120,6 +120,8 @@ int xml_depth(const std::string& xml) {
   return deepest;
 }
 
+std::string export_mjcf(const Design& d) { return to_mjcf(d.mechanism, scene_options(*d.task, d.mechanism, "d2k_design")); }
+
 std::string model_mjcf(const Task& task, const Mechanism& mech) {
   MjcfOptions scene = scene_options(task, mech, "d2k_design");
   scene.textures = false;
@@ -137,7 +139,6 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
   d.mechanism = instantiate(config, db);
   const Mechanism& mech = d.mechanism;
   d.robot_mass = mech.total_mass();
-  d.mjcf = to_mjcf(mech, scene_options(*d.task, mech, "d2k_design"));
   const std::string lean = model_mjcf(*d.task, mech);
   if (const int depth = xml_depth(lean); depth > kMaxMjcfDepth) {
     d.error = "the design nests its bodies " + std::to_string(depth) + " XML elements deep, more than the " +

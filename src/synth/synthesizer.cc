@@ -767,7 +767,7 @@ class Synthesizer {
       }
       if (d && d->model) {
         e.mjcf = base + ".xml";
-        folder_->write(e.mjcf, d->mjcf);
+        folder_->write(e.mjcf, export_mjcf(*d));
       }
       if (d) e.evaluation = evaluate(*d, workspaces_[0]);
       out.push_back(std::move(e));

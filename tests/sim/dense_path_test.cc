@@ -22,12 +22,12 @@ TEST(DensePath, AtMostAThousandMarkersAndTheDesignStillCompiles) {
   for (size_t i = 0; i < points.size(); ++i) points[i].position.x() += 1e-5 * static_cast<double>(i);
   const Design d = test::prepare(task, test::bundled_robot("arm_path"));
   ASSERT_TRUE(d.model) << d.error;
-  EXPECT_EQ(count(d.mjcf, "name=\"via_route_"), kMaxPathMarkers);  // every fifth of 5000
-  EXPECT_EQ(count(d.mjcf, "name=\"via_route_5\""), 1u);
-  EXPECT_EQ(count(d.mjcf, "name=\"via_route_4\""), 0u);
+  EXPECT_EQ(count(export_mjcf(d), "name=\"via_route_"), kMaxPathMarkers);  // every fifth of 5000
+  EXPECT_EQ(count(export_mjcf(d), "name=\"via_route_5\""), 1u);
+  EXPECT_EQ(count(export_mjcf(d), "name=\"via_route_4\""), 0u);
   // a path of its original five points draws all five
   const Design five = test::prepare(test::bundled_task("arm_path"), test::bundled_robot("arm_path"));
-  EXPECT_EQ(count(five.mjcf, "name=\"via_route_"), 5u);
+  EXPECT_EQ(count(export_mjcf(five), "name=\"via_route_"), 5u);
 }
 
 }  // namespace

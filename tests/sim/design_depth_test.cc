@@ -39,7 +39,7 @@ TEST(DesignDepth, TheLongestChainCompilesAndOneMoreIsAFailedDesignWithTheRule) {
   EXPECT_EQ(deeper.error, "the design nests its bodies 100 XML elements deep, more than the 99 MuJoCo's XML reader "
                           "accepts (a chain of at most 96 bodies, docs/mujoco.md)");
   // the rule is MuJoCo's own: its compiler refuses that document
-  const CompileResult r = compile_mjcf(deeper.mjcf);
+  const CompileResult r = compile_mjcf(export_mjcf(deeper));
   EXPECT_FALSE(r.model);
   EXPECT_NE(r.error.find("XML_ELEMENT_DEPTH_EXCEEDED"), std::string::npos) << r.error;
 }

@@ -35,13 +35,20 @@ inline Evaluation run(const Design& d, Trace* trace = nullptr) {
   return evaluate(d, ws, trace);
 }
 
+// the text a test edits: the one an earlier edit compiled, else the design's export text
+inline std::string edited_mjcf(const Design& d) {
+  if (d.model && d.model->mjcf() != model_mjcf(*d.task, d.mechanism)) return d.model->mjcf();
+  return export_mjcf(d);
+}
+
 // the design with its MJCF text edited by replacing `from` (which must occur) by `to`, compiled again
 inline Design with_mjcf(Design d, const std::string& from, const std::string& to) {
-  const size_t at = d.mjcf.find(from);
+  std::string text = edited_mjcf(d);
+  const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return d;
-  d.mjcf.replace(at, from.size(), to);
-  CompileResult r = compile_mjcf(d.mjcf);
+  text.replace(at, from.size(), to);
+  CompileResult r = compile_mjcf(text);
   d.model = r.model;
   d.error = r.error;
   return d;
@@ -49,10 +56,11 @@ inline Design with_mjcf(Design d, const std::string& from, const std::string& to
 
 // the design with one attribute of its MJCF <size> element set (added or replaced), compiled again
 inline Design with_size(const Design& d, const std::string& attribute, const std::string& value) {
-  const size_t size = d.mjcf.find("<size ");
+  const std::string text = edited_mjcf(d);
+  const size_t size = text.find("<size ");
   EXPECT_NE(size, std::string::npos);
-  const size_t end = d.mjcf.find("/>", size);
-  const std::string element = d.mjcf.substr(size, end - size);
+  const size_t end = text.find("/>", size);
+  const std::string element = text.substr(size, end - size);
   const size_t at = element.find(" " + attribute + "=\"");
   if (at == std::string::npos) return with_mjcf(d, "<size ", "<size " + attribute + "=\"" + value + "\" ");
   const size_t open = at + attribute.size() + 3, close = element.find('"', open);

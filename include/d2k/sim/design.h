@@ -47,7 +47,6 @@ struct Design {
   Mechanism mechanism;
   std::shared_ptr<const CompiledModel> model;  // null when MuJoCo rejected the design
   std::string error;                           // MuJoCo's message when model is null
-  std::string mjcf;  // the design in its scene, as `export --task` writes it (model: the same without textures)
   std::vector<int> tcp_site;                   // MuJoCo site of each end effector
   std::vector<DesignDof> dofs;                 // every DOF in MuJoCo order
   std::vector<int> robot_body;                 // 1 for MuJoCo bodies of the robot or its payloads
@@ -73,6 +72,10 @@ constexpr int kMaxChainBodies = 96;
 constexpr std::size_t kMaxPathMarkers = 1000;
 // the deepest element nesting of an XML text (the root element is 1)
 int xml_depth(const std::string& xml);
+
+// the design in its scene as `export --task` writes it, with textures and sensors (written
+// only when asked: most designs are never exported)
+std::string export_mjcf(const Design& d);
 
 // the text prepare_design compiles: the design in the task's scene without textures and
 // sensors, with buffers fitted to it (a model's mjcf() is this text)

@@ -1,5 +1,7 @@
 // Cost of compiling one small arm: d2k's compile_mjcf against raw mj_loadXML through a VFS
-// made per call or reused, and a ModelCache hit. Prints microseconds per compile.
+// made per call or reused, and a ModelCache hit; then, for the bundled arm_path robot in its
+// task's scene, a compile against a patch of a model of the same topology (model_patch.h).
+// Prints microseconds per call.
 #include <mujoco/mujoco.h>
 
 #include <chrono>
@@ -8,8 +10,13 @@
 #include <memory>
 #include <string>
 
+#include "d2k/io/component_db_file.h"
+#include "d2k/io/configuration_file.h"
+#include "d2k/io/data_dir.h"
 #include "d2k/mjcf/compiled_model.h"
 #include "d2k/mjcf/model_cache.h"
+#include "d2k/mjcf/model_patch.h"
+#include "d2k/sim/design.h"
 
 namespace {
 
@@ -89,5 +96,24 @@ int main() {
   std::printf("mj_defaultVFS alone (2 MB)     %8.1f us\n", vfs_only);
   std::printf("d2k::compile_mjcf              %8.1f us\n", wrapped);
   std::printf("d2k::ModelCache hit            %8.1f us\n", cache_hit);
+
+  // the bundled arm in its task, and the same arm with every number a little different
+  const std::string dir = d2k::bundled_data_dir() + "/tasks/arm_path/";
+  const d2k::Task task = d2k::read_task(dir + "eval.p");
+  const d2k::ComponentDB db = d2k::read_component_db(d2k::bundled_component_db_path());
+  const d2k::Design design = d2k::prepare_design(task, d2k::read_configuration(dir + "robot.l"), db);
+  if (!design.model) return 1;
+  const std::string arm = design.model->mjcf();
+  d2k::MjcfNumbers numbers = d2k::read_mjcf_numbers(arm);
+  for (double& x : numbers.numbers) x *= 1.001;
+  const mjModel* base = design.model->get();
+  const double arm_compile = per_call_us(n, [&] { d2k::compile_mjcf(arm); });
+  const double read = per_call_us(n, [&] { d2k::read_mjcf_numbers(arm); });
+  const double patch = per_call_us(n, [&] { mj_deleteModel(d2k::patch_model(base, numbers)); });
+  const double copy = per_call_us(n, [&] { mj_deleteModel(mj_copyModel(nullptr, base)); });
+  std::printf("arm_path robot, %zu bytes of MJCF, %d bodies:\n", arm.size(), base->nbody);
+  std::printf("  d2k::compile_mjcf            %8.1f us (under MuJoCo's global mutex)\n", arm_compile);
+  std::printf("  d2k::read_mjcf_numbers       %8.1f us\n", read);
+  std::printf("  d2k::patch_model             %8.1f us (mj_copyModel alone %.1f us)\n", patch, copy);
   return 0;
 }

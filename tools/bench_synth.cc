@@ -185,7 +185,17 @@ double bare_seconds(const std::vector<BareDesign>& designs, int threads) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-d2k::SynthSummary scaling_run(const std::string& pm, int threads, int budget, const std::string& out_dir) {
+// CPU seconds of this process so far, all threads: unlike the wall clock, it hardly moves with
+// the machine's load
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+d2k::SynthSummary scaling_run(const std::string& pm, int threads, int budget, const std::string& out_dir,
+                              double* cpu = nullptr) {
+  const double cpu0 = cpu_seconds();
   d2k::SynthOptions o;
   o.threads = threads;
   o.seed = 1;
@@ -193,15 +203,17 @@ d2k::SynthSummary scaling_run(const std::string& pm, int threads, int budget, co
   o.budget = budget;
   o.out_dir = out_dir;
   std::filesystem::remove_all(out_dir);
-  return d2k::synthesize(pm, o);
+  d2k::SynthSummary sum = d2k::synthesize(pm, o);
+  if (cpu) *cpu = cpu_seconds() - cpu0;
+  return sum;
 }
 
 void print_cache(const char* who, const d2k::SynthSummary& s) {
   const d2k::ModelCacheStats& c = s.model_cache;
-  std::printf("%-22s %6.2f s  %7.1f evaluations/s  patched %llu, compiled %llu (of them refused by the patch %llu), "
-              "hits %llu; locks %.3f s, compiler %.3f s, patching %.3f s of %.2f s evaluating\n",
+  std::printf("%-22s %6.2f s  %7.1f evaluations/s  patched %llu, compiled %llu (refused by the patch %llu, "
+              "topologies let go and compiled again %llu), hits %llu; locks %.3f s, compiler %.3f s, patching %.3f s of %.2f s evaluating\n",
               who, s.seconds, s.evaluations / s.seconds, static_cast<unsigned long long>(c.patched),
-              static_cast<unsigned long long>(c.compiled), static_cast<unsigned long long>(c.refused),
+              static_cast<unsigned long long>(c.compiled), static_cast<unsigned long long>(c.refused), static_cast<unsigned long long>(c.recompiled),
               static_cast<unsigned long long>(c.hits), c.lock_seconds, c.compile_seconds, c.patch_seconds,
               s.evaluation_seconds);
 }
@@ -215,9 +227,12 @@ int scaling(int argc, char** argv) {
   const d2k::SynthSummary unpatched = scaling_run(pm, 2, budget, dir + "_unpatched");
   unsetenv("D2K_MODEL_PATCH");
   const d2k::SynthSummary one = scaling_run(pm, 1, budget, dir + "_1");
-  const d2k::SynthSummary two = scaling_run(pm, 2, budget, dir + "_2");
+  double two_cpu = 0;
+  const d2k::SynthSummary two = scaling_run(pm, 2, budget, dir + "_2", &two_cpu);
   const std::vector<BareDesign> designs = run_designs(pm, dir + "_2");
+  const double bare_cpu0 = cpu_seconds();
   const double bare = bare_seconds(designs, 2);
+  const double bare_cpu = cpu_seconds() - bare_cpu0;
   for (const std::string& d : {dir + "_unpatched", dir + "_1", dir + "_2"}) std::filesystem::remove_all(d);
   print_cache("2 threads, no patching", unpatched);
   print_cache("1 thread", one);
@@ -227,6 +242,10 @@ int scaling(int argc, char** argv) {
   std::printf("bare MuJoCo loop, 2 threads: %.2f s for %zu designs, %ld steps (load: %s)\n", bare, designs.size(), steps,
               load_average().c_str());
   const d2k::ModelCacheStats& c = two.model_cache;
+  std::printf("CPU seconds at 2 threads: synthesis %.2f, bare loop %.2f: synthesis/bare in CPU time %.3f\n", two_cpu,
+              bare_cpu, two_cpu / bare_cpu);
+  std::printf("serial share at 1 thread: %.2f %%\n",
+              100 * (one.model_cache.lock_seconds + one.model_cache.compile_seconds) / one.evaluation_seconds);
   std::printf("synthesis/bare without patching: %.3f\n", unpatched.seconds / bare);
   std::printf("synthesis/bare: %.3f\n", two.seconds / bare);
   std::printf("threads 2/1: %.3f\n", one.seconds / two.seconds);

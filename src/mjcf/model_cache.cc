@@ -56,6 +56,8 @@ std::shared_ptr<const CompileResult> ModelCache::get_or_compile(const std::strin
   std::uint64_t serial = 0;
   const Key key{mjcf, hash_of(mjcf)};
   Lru evicted;  // freed after the lock: the last owner of a model frees it
+  Lru entry;    // the new entry, should the text be a miss: its copy of the text made before the lock
+  entry.push_back(Entry{mjcf, key.hash, 0, promise.get_future().share()});
   {
     TimedLock lock(*this);
     auto found = index_.find(key);
@@ -71,7 +73,8 @@ std::shared_ptr<const CompileResult> ModelCache::get_or_compile(const std::strin
     // a miss: publish the future first so that concurrent callers wait for this compile
     ++stats_.misses;
     serial = ++next_serial_;
-    lru_.push_front(Entry{mjcf, key.hash, serial, promise.get_future().share()});
+    entry.front().serial = serial;
+    lru_.splice(lru_.begin(), entry);
     index_.emplace(Key{lru_.front().mjcf, key.hash}, lru_.begin());
     while (lru_.size() > capacity_) {
       // waiters of an evicted entry keep their own copy of its future
@@ -134,6 +137,7 @@ std::shared_ptr<const CompileResult> ModelCache::make(const std::string& mjcf) {
     TimedLock lock(*this);
     ++stats_.compiled;
     stats_.refused += had_base;
+    if (patch_ && !had_base) stats_.recompiled += !topologies_.insert(skeleton_hash).second;
     stats_.compile_seconds += seconds;
   }
   if (patch_ && result->model && !had_base) keep_base(numbers.skeleton, skeleton_hash, result->model);

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "d2k/mjcf/compiled_model.h"
 
@@ -26,6 +27,7 @@ struct ModelCacheStats {
   std::uint64_t patched = 0;    // misses answered by patch_model, without MuJoCo's compiler
   std::uint64_t compiled = 0;   // misses MuJoCo compiled (first of their topology, or patching off)
   std::uint64_t refused = 0;    // of compiled: a model of the topology was at hand, but patch_model refused the numbers
+  std::uint64_t recompiled = 0;  // of compiled: a topology compiled before whose model had been let go
   double lock_seconds = 0;      // this cache's mutex held, summed over threads
   double compile_seconds = 0;   // in compile_mjcf, which holds MuJoCo's global mutex nearly all the time
   double patch_seconds = 0;     // reading numbers and patching, in parallel
@@ -89,6 +91,7 @@ class ModelCache {
   std::unordered_map<Key, Lru::iterator, KeyHash> index_;  // views into lru_'s keys
   BaseLru bases_;
   std::unordered_map<Key, BaseLru::iterator, KeyHash> base_index_;  // views into bases_' skeletons
+  std::unordered_set<std::size_t> topologies_;  // skeleton hashes ever compiled (for stats_.recompiled)
   ModelCacheStats stats_;
   std::uint64_t next_serial_ = 0;
 };

@@ -66,7 +66,7 @@ TEST(FreeFlyer, TaskSetsZeroGravityAndAFreeBase) {
   EXPECT_EQ(m->opt.integrator, mjINT_RK4);
   EXPECT_EQ(free_base_dof(m), 0);
   EXPECT_EQ(m->jnt_type[0], mjJNT_FREE);
-  EXPECT_NE(d.mjcf.find("gravity=\"0 0 0\""), std::string::npos);
+  EXPECT_NE(export_mjcf(d).find("gravity=\"0 0 0\""), std::string::npos);
   // a pathEvaluator task keeps Earth's gravity
   const Design arm = prepare(bundled_task("arm_path"), bundled_robot("arm_path"));
   EXPECT_DOUBLE_EQ(arm.model->get()->opt.gravity[2], -9.81);

@@ -26,7 +26,7 @@ constexpr std::size_t kMaxBases = 128;
 
 bool model_patching_default() {
   const char* v = std::getenv("D2K_MODEL_PATCH");
-  return !(v && std::strcmp(v, "0") == 0);
+  return model_patching() && !(v && std::strcmp(v, "0") == 0);
 }
 
 // mutex_ held, and for how long: the serialized time the benchmarks report

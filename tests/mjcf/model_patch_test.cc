@@ -165,6 +165,7 @@ Configuration numeric_child(Configuration c, Rng& rng) {
 }
 
 TEST(ModelPatch, EveryFieldEqualsAFreshCompileForEveryModuleType) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   const Task task = read_task(kSource + "/tasks/arm_path/eval.p");
   Rng rng(20);
   Tally all;
@@ -188,6 +189,7 @@ TEST(ModelPatch, EveryFieldEqualsAFreshCompileForEveryModuleType) {
 
 // the dynamic task: a carried mesh payload placed at the tool, position servos with gains
 TEST(ModelPatch, EveryFieldEqualsAFreshCompileWithACarriedPayload) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   const Task task = read_task(kSource + "/tasks/payload_lift/eval.p");
   const Configuration parent = read_configuration(kSource + "/tasks/payload_lift/robot.l");
   Rng rng(21);
@@ -202,6 +204,7 @@ TEST(ModelPatch, EveryFieldEqualsAFreshCompileWithACarriedPayload) {
 
 // the skeleton leaves out the patchable numbers and nothing else
 TEST(ModelPatch, SkeletonKeepsEverythingButThePatchableNumbers) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   const std::string text =
       "<mujoco><!-- <body pos=\"1 2 3\"> --><default><joint damping=\"0\"/></default><worldbody>"
       "<geom type=\"plane\" size=\"0 0 0.05\"/><body name=\"a\" pos=\"1 2 3\"><inertial pos=\"0 0 1\" mass=\"2\" "
@@ -244,6 +247,7 @@ std::string flyer(const std::string& range, const std::string& mass, const std::
 
 // what MuJoCo's compiler refuses, patch_model refuses too (then the text is compiled and fails)
 TEST(ModelPatch, RefusesWhatTheCompilerRefuses) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   const std::string good = flyer("-1 1", "0.5", "0.3", "0.01 0.01 0.005 0 0 0", "-2 2");
   const CompileResult base = compile_mjcf(good);
   ASSERT_TRUE(base.model) << base.error;
@@ -271,6 +275,7 @@ TEST(ModelPatch, RefusesWhatTheCompilerRefuses) {
 
 // evaluations on a patched model are the evaluations on the compiled one, in both task kinds
 TEST(ModelPatch, EvaluationsOnPatchedModelsAreIdentical) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   for (const std::string name : {"arm_path", "payload_lift"}) {
     SCOPED_TRACE(name);
     const Task task = read_task(kSource + "/tasks/" + name + "/eval.p");

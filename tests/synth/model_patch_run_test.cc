@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "d2k/io/input_error.h"
+#include "d2k/mjcf/model_patch.h"
 #include "d2k/synth/synthesizer.h"
 
 namespace d2k {
@@ -30,6 +31,7 @@ SynthSummary run(int threads, bool patch, const std::string& name) {
 }
 
 TEST(ModelPatchRun, SameFilesWithAndWithoutPatchingAtAnyThreadCount) {
+  if (!model_patching()) GTEST_SKIP() << "this build compiles every text (-DD2K_MUJOCO_FUNCTIONS=ON)";
   const SynthSummary off = run(2, false, "off"), one = run(1, true, "one"), two = run(2, true, "two");
   EXPECT_EQ(off.model_cache.patched, 0u);
   EXPECT_GT(two.model_cache.patched, 0u);

@@ -62,4 +62,9 @@ MjcfNumbers read_mjcf_numbers(const std::string& mjcf);
 // @throws MujocoError if MuJoCo fails to allocate
 mjModel* patch_model(const mjModel* base, const MjcfNumbers& numbers);
 
+// whether this build patches: the patch mirrors MuJoCo 2.2.2's compiler (src/mjcf/mujoco222/),
+// and a build on MuJoCo's own functions (-DD2K_MUJOCO_FUNCTIONS=ON, docs/mujoco.md) compiles
+// every text instead (patch_model gives null there)
+bool model_patching();
+
 }  // namespace d2k

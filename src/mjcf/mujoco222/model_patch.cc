@@ -14,7 +14,7 @@
 // user_objects.cc mjCBody/mjCJoint/mjCGeom/mjCSite/mjCActuator::Compile) derives from the
 // patchable numbers; tests/mjcf/model_patch_test.cc holds every mjModel field equal to a
 // fresh compile's. Another MuJoCo needs that test run again before this is trusted.
-static_assert(mjVERSION_HEADER == 222, "model_patch.cc mirrors MuJoCo 2.2.2's compiler: check it against this version");
+static_assert(mjVERSION_HEADER == 222, "model_patch.cc mirrors MuJoCo 2.2.2's compiler: configure with -DD2K_MUJOCO_FUNCTIONS=ON");
 
 namespace d2k {
 namespace {
@@ -482,5 +482,7 @@ mjModel* patch_model(const mjModel* base, const MjcfNumbers& n) {
     return m.release();
   });
 }
+
+bool model_patching() { return true; }
 
 }  // namespace d2k

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "d2k/sim/mujoco_seam.h"
 #include "d2k/sim/task.h"
-#include "mujoco_seam.h"
 
 namespace d2k {
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "d2k/sim/contact_pairs.h"
+#include "d2k/sim/mujoco_seam.h"
 #include "d2k/sim/kinematics.h"
 #include "eval_fixture.h"
 
@@ -115,7 +116,10 @@ TEST(ContactPairs, CountedPairsLeaveOutWhatNeverCounts) {
   for (const GeomPair& p : none.counted_pairs.pairs) {
     const int b1 = m->geom_bodyid[p.g1], b2 = m->geom_bodyid[p.g2];
     EXPECT_NE(none.robot_body[b1], none.robot_body[b2]);
-    EXPECT_NE(m->body_weldid[b1], m->body_weldid[b2]);
+    // (on MuJoCo's own functions MuJoCo filters welded pairs itself, in mj_collision)
+    if (mirrors_mujoco_internals()) {
+      EXPECT_NE(m->body_weldid[b1], m->body_weldid[b2]);
+    }
     EXPECT_LE(m->geom_type[p.g1], m->geom_type[p.g2]);
   }
   t.collisions.check_self = 0;

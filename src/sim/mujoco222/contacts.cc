@@ -6,8 +6,8 @@
 #include <cmath>
 #include <utility>
 
-#include "../mujoco_seam.h"
 #include "d2k/sim/contact_pairs.h"
+#include "d2k/sim/mujoco_seam.h"
 
 static_assert(mjVERSION_HEADER == 222, "these mirror MuJoCo 2.2.2's internals: configure with -DD2K_MUJOCO_FUNCTIONS=ON");
 
@@ -139,5 +139,7 @@ bool any_contact(const mjModel* m, mjData* d, const CountedPairs& counted, Conta
   }
   return false;
 }
+
+bool mirrors_mujoco_internals() { return true; }
 
 }  // namespace d2k

@@ -3,7 +3,7 @@
 // functions (engine_util_spatial.c, engine_util_blas.c) take, so that each result is the same
 // double (tests/sim/kinematics_test.cc holds them equal bit for bit); inline, so a body costs
 // its arithmetic rather than twenty library calls. One side of the MuJoCo version seam
-// (src/sim/mujoco_seam.h); -DD2K_MUJOCO_FUNCTIONS=ON builds src/sim/mujoco_functions/ instead.
+// (d2k/sim/mujoco_seam.h); -DD2K_MUJOCO_FUNCTIONS=ON builds src/sim/mujoco_functions/ instead.
 #include "d2k/sim/kinematics.h"
 
 #include <Eigen/Core>

@@ -1,11 +1,11 @@
 // any_contact by MuJoCo's own collision detection: the side of the MuJoCo version seam
-// (src/sim/mujoco_seam.h) for a MuJoCo other than 2.2.2, built with -DD2K_MUJOCO_FUNCTIONS=ON.
+// (d2k/sim/mujoco_seam.h) for a MuJoCo other than 2.2.2, built with -DD2K_MUJOCO_FUNCTIONS=ON.
 // MuJoCo filters the pairs itself, so every counted pair is kept and the contacts mj_collision
 // finds are looked up among them.
 #include <algorithm>
 
-#include "../mujoco_seam.h"
 #include "d2k/sim/contact_pairs.h"
+#include "d2k/sim/mujoco_seam.h"
 
 namespace d2k {
 
@@ -24,5 +24,7 @@ bool any_contact(const mjModel* m, mjData* d, const CountedPairs& counted, Conta
   }
   return false;
 }
+
+bool mirrors_mujoco_internals() { return false; }
 
 }  // namespace d2k

@@ -1,5 +1,5 @@
 // body_kinematics, com_positions and site_jacobian by MuJoCo's own functions: the side of the
-// MuJoCo version seam (src/sim/mujoco_seam.h) for a MuJoCo other than 2.2.2, built with
+// MuJoCo version seam (d2k/sim/mujoco_seam.h) for a MuJoCo other than 2.2.2, built with
 // -DD2K_MUJOCO_FUNCTIONS=ON. mj_kinematics places the geoms too, which the mirror leaves out.
 #include <vector>
 

@@ -16,4 +16,8 @@ namespace d2k {
 // every pair may collide, and any_contact asks mj_collision
 bool mujoco_may_collide(const mjModel* m, int g1, int g2);
 
+// true in the build on d2k's 2.2.2 mirrors, false on MuJoCo's own functions: what tests of the
+// mirrors' own promises (geoms left unplaced, filtered pairs left out) ask
+bool mirrors_mujoco_internals();
+
 }  // namespace d2k

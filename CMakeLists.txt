@@ -11,6 +11,7 @@ endif()
 option(D2K_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(D2K_BUILD_TESTS "Build the test suite" ON)
 option(D2K_BUILD_BENCHMARKS "Build the benchmarks in tools/" ON)
+option(D2K_MPI "d2k synth over the ranks of an MPI job, when MPI is found (docs/scale-out.md)" ON)
 
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -19,6 +20,11 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)  # headless rendering (libegl-dev)
 find_package(PNG REQUIRED)                    # render output (libpng-dev)
+if(D2K_MPI)
+  find_package(MPI COMPONENTS C)              # libopenmpi-dev; only MPI's C interface is used
+endif()
+set(D2K_WITH_MPI ${MPI_C_FOUND})
+message(STATUS "d2k synth over MPI: ${D2K_WITH_MPI}")
 
 add_compile_options(-Wall -Wextra)
 if(D2K_SANITIZE)
@@ -45,6 +51,16 @@ file(GLOB_RECURSE D2K_LIB_SOURCES CONFIGURE_DEPENDS src/*.cc)
 list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 set(D2K_PUBLIC_DEPS mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(D2K_PRIVATE_DEPS tinyxml2::tinyxml2 OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
+# MPI in one file (src/synth/mpi_run.cc), or its stand-in that says d2k was built without it
+if(D2K_WITH_MPI)
+  list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/synth/mpi_run_absent.cc$")
+  set(D2K_MPI_LIBS MPI::MPI_C)
+  # MPI's headers for that file alone, and its C interface only (no C++ bindings to link)
+  set_source_files_properties(src/synth/mpi_run.cc PROPERTIES INCLUDE_DIRECTORIES "${MPI_C_INCLUDE_DIRS}"
+    COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+else()
+  list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/synth/mpi_run.cc$")
+endif()
 add_library(d2k_objects OBJECT ${D2K_LIB_SOURCES})
 # the areas' layering (base <- io <- model <- mjcf <- sim <- synth <- report <- cli): an include
 # that runs upward fails the build before anything compiles (cmake/check_layers.cmake)
@@ -69,13 +85,13 @@ target_link_libraries(d2k_objects PRIVATE ${D2K_PRIVATE_DEPS})
 
 add_library(d2k_lib STATIC $<TARGET_OBJECTS:d2k_objects>)
 d2k_library_usage(d2k_lib PUBLIC)
-target_link_libraries(d2k_lib PRIVATE ${D2K_PRIVATE_DEPS})
+target_link_libraries(d2k_lib PRIVATE ${D2K_PRIVATE_DEPS} ${D2K_MPI_LIBS})
 
 add_library(d2k_shared SHARED $<TARGET_OBJECTS:d2k_objects>)
 set_target_properties(d2k_shared PROPERTIES OUTPUT_NAME d2k EXPORT_NAME d2k
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 d2k_library_usage(d2k_shared PUBLIC)
-target_link_libraries(d2k_shared PRIVATE ${D2K_PRIVATE_DEPS})
+target_link_libraries(d2k_shared PRIVATE ${D2K_PRIVATE_DEPS} ${D2K_MPI_LIBS})
 add_library(d2k::d2k ALIAS d2k_shared)
 
 file(GLOB_RECURSE D2K_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cc)

@@ -23,6 +23,7 @@ constexpr int kOk = 0;
 constexpr int kFailed = 1;     // the command ran and the result is negative (e.g. a check failed)
 constexpr int kBadInput = 2;   // bad user input or usage, or an output refused (a link, a locked run folder)
 constexpr int kIoError = 3;    // the OS refused to write an output (disk full, permission): its reason is printed
+constexpr int kRankLost = 4;   // d2k synth under MPI: a rank died or stopped answering (the run is resumable)
 
 // the bundled data folder (components/, tasks/, mjcf_templates/); D2K_DATA_DIR overrides
 std::string data_dir();

@@ -12,6 +12,7 @@
 #include "d2k/io/input_error.h"
 #include "d2k/io/io_error.h"
 #include "d2k/io/suggest.h"
+#include "d2k/synth/mpi_run.h"
 #include <mujoco/mujoco.h>
 
 namespace d2k::cli {
@@ -22,6 +23,7 @@ const std::vector<Command>& commands() {
        "usage: d2k synth [PM.p] [--threads N] [--seed S] [--out DIR] [--budget N] [--search ga|random] [--quiet]\n"
        "                 [--strict] [--force]\n"
        "       d2k synth --resume [--out DIR] [--threads N] [--quiet]\n"
+       "       mpirun -n R d2k synth ... [--pm-only] [--rank-timeout S]\n"
        "  Runs the steady-state GA with Requirement Prioritization of the pm p-file, evaluating\n"
        "  designs in parallel (--threads, default one per core). The same --seed gives the same\n"
        "  files whatever the thread count; without --seed the pm p-file's randomSeed is the seed (else 1).\n"
@@ -41,7 +43,11 @@ const std::vector<Command>& commands() {
        "  run's state: --resume continues a run that was killed, losing only the designs in flight,\n"
        "  and ends with the files the whole run gives. Ctrl-C or SIGTERM drops the batch in flight,\n"
        "  prints the --resume command and exits 130 or 143; a second Ctrl-C exits at once.\n"
-       "  Without PM.p it runs tasks/arm_path/pm.p. `d2k report DIR` makes a page of the run.\n",
+       "  Without PM.p it runs tasks/arm_path/pm.p. `d2k report DIR` makes a page of the run.\n"
+       "  Under mpirun (or srun) one run spreads over the R ranks: rank 0 runs the pm and every rank\n"
+       "  evaluates with --threads N threads (--pm-only: rank 0 evaluates none); same seed, same files\n"
+       "  whatever R. A rank that stops answering for S s (default 600) or dies ends the run with its\n"
+       "  checkpoint and the --resume command (exit 4), resumable with any R (docs/scale-out.md).\n",
        run_synth},
       {"report", "one self-contained HTML page about a synthesis run: plots, Pareto set, designs",
        "usage: d2k report RUN_DIR [-o REPORT.html] [--pm PM.p] [--components DB] [--pairs N] [--no-render]\n"
@@ -167,6 +173,7 @@ void print_help() {
                "  2  bad input or usage (file:line:col and what was expected), or an output refused\n"
                "     (a link, a run folder another run holds)\n"
                "  3  the operating system refused to write an output (its reason is printed)\n"
+               "  4  d2k synth under MPI lost a rank (it died or stopped answering); it prints how to resume\n"
                "  130, 143  d2k synth stopped by Ctrl-C (SIGINT) or SIGTERM; it prints how to resume\n";
 }
 
@@ -181,8 +188,9 @@ int main(int argc, char** argv) {
     return args.empty() ? kBadInput : kOk;
   }
   if (args[0] == "--version") {
+    const std::string mpi = d2k::mpi_library();
     std::cout << "d2k " D2K_VERSION " (MuJoCo " << mjVERSION_HEADER / 100 << "." << mjVERSION_HEADER / 10 % 10
-              << "." << mjVERSION_HEADER % 10 << ")\n";
+              << "." << mjVERSION_HEADER % 10 << "; " << (mpi.empty() ? "without MPI" : "MPI: " + mpi) << ")\n";
     return kOk;
   }
   for (const auto& c : commands()) {

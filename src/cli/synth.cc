@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "d2k/io/pfile.h"
 #include "d2k/sim/task.h"
 #include "d2k/synth/filters.h"
+#include "d2k/synth/mpi_run.h"
 #include "d2k/synth/pm_settings.h"
 #include "d2k/synth/run_summary.h"
 #include "d2k/synth/synthesizer.h"
@@ -87,21 +89,47 @@ std::string shell_word(const std::string& w) {
   return q + "'";
 }
 
-// the stop: what the folder holds and the command that goes on; exit 128 + signal (130, 143)
-int report_interrupt(const RunInterrupted& e, const Options& o, const std::string& out) {
-  const char* name = e.signal == SIGINT ? "SIGINT" : e.signal == SIGTERM ? "SIGTERM" : "a signal";
+// the stop: what the folder holds and the command that goes on; exit 128 + signal (130, 143),
+// or kRankLost; ranks: the MPI job's, 0 outside one
+int report_interrupt(const RunInterrupted& e, const Options& o, const std::string& out, int ranks) {
+  const std::string name = e.signal == SIGINT ? "SIGINT" : e.signal == SIGTERM ? "SIGTERM" : "a signal";
+  const std::string why = e.lost.empty() ? "stopped by " + name : e.lost;
+  const int status = e.lost.empty() ? 128 + e.signal : kRankLost;
   if (!e.checkpointed) {
-    std::fprintf(stderr, "\nd2k synth: stopped by %s before the first batch was checkpointed: nothing to resume; "
-                         "start the run again with --force\n", name);
-    return 128 + e.signal;
+    std::fprintf(stderr, "\nd2k synth: %s before the first batch was checkpointed: nothing to resume; "
+                         "start the run again with --force\n", why.c_str());
+    return status;
   }
-  std::string cmd = "d2k synth --resume --out " + shell_word(out);
-  if (o.values.count("--threads")) cmd += " --threads " + shell_word(o.get("--threads"));
-  if (o.has("--quiet")) cmd += " --quiet";
-  std::fprintf(stderr, "\nd2k synth: stopped by %s; the batch in flight was dropped and %s/checkpoint.json holds "
-                       "%lld evaluations\nresume with: %s\n", name, out.c_str(), static_cast<long long>(*e.checkpointed),
-               cmd.c_str());
-  return 128 + e.signal;
+  std::string cmd = (ranks > 1 ? "mpirun -n " + std::to_string(ranks) + " " : "") + "d2k synth --resume --out " + shell_word(out);
+  for (const char* option : {"--threads", "--rank-timeout"})
+    if (o.values.count(option)) cmd += std::string(" ") + option + " " + shell_word(o.get(option));
+  for (const char* flag : {"--pm-only", "--quiet"})
+    if (o.has(flag)) cmd += std::string(" ") + flag;
+  std::fprintf(stderr, "\nd2k synth: %s; the batch in flight was dropped and %s/checkpoint.json holds "
+                       "%lld evaluations\nresume with: %s%s\n", why.c_str(), out.c_str(),
+               static_cast<long long>(*e.checkpointed), cmd.c_str(),
+               ranks > 1 ? "\n(with any number of ranks, or without mpirun; a rank that died stops the whole job so)" : "");
+  return status;
+}
+
+// under mpirun or srun: MPI started, for one run over every rank; none outside a launcher
+std::optional<MpiRun> start_mpi(const Options& o, int threads) {
+  const bool mpi_options = o.has("--pm-only") || o.values.count("--rank-timeout");
+  if (launched_ranks() <= 1) {
+    if (mpi_options) throw UsageError("--pm-only and --rank-timeout are for a run over several MPI ranks (mpirun -n R, docs/scale-out.md)");
+    return std::nullopt;
+  }
+  MpiRunOptions m;
+  m.threads = threads;
+  m.pm_evaluates = !o.has("--pm-only");
+  m.rank_timeout = static_cast<double>(integer_option(o, "--rank-timeout", 600, 1, 1000000));
+  m.interrupt = &g_interrupt;
+  try {
+    return std::optional<MpiRun>(std::in_place, m);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "d2k synth: %s\n", e.what());
+    throw ReportedError("no MPI");
+  }
 }
 
 // the end of a run: why it stopped, the verdict, the optimal designs and what to run next
@@ -128,13 +156,13 @@ void print_result(const SynthSummary& s, const std::string& out) {
 }  // namespace
 
 int run_synth(const Args& args) {
-  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget", "--search"},
-                                  {"--quiet", "--resume", "--strict", "--force"});
+  const Options o = parse_options(args, {"--threads", "--seed", "--out", "--budget", "--search", "--rank-timeout"},
+                                  {"--quiet", "--resume", "--strict", "--force", "--pm-only"});
   if (o.positional.size() > 1) throw UsageError("expected at most one pm p-file");
   const bool resume = o.has("--resume");
   if (resume && (!o.positional.empty() || o.values.count("--seed") || o.values.count("--budget") ||
                  o.values.count("--search"))) {
-    throw UsageError("--resume continues the run in --out with its own pm file, seed, budget and search: give only --out, --threads, --quiet");
+    throw UsageError("--resume continues the run in --out with its own pm file, seed, budget and search: give only --out, --threads, --quiet (and --pm-only, --rank-timeout under MPI)");
   }
   if (resume && o.has("--force")) throw UsageError("expected --resume or --force, found both");
   const std::string pm = o.positional.empty() ? data_dir() + "/tasks/arm_path/pm.p" : o.positional[0];
@@ -142,6 +170,10 @@ int run_synth(const Args& args) {
   so.threads = static_cast<int>(integer_option(o, "--threads", 0, 0, kMaxThreads));
   // without --seed the run takes the pm p-file's randomSeed, else 1 (a resumed run keeps its own)
   if (o.values.count("--seed")) so.seed = integer_option(o, "--seed", 1, 0, UINT64_MAX);
+  // under mpirun: rank 0 goes on to run the pm, the other ranks evaluate what it sends them
+  std::optional<MpiRun> mpi = start_mpi(o, so.threads);
+  if (mpi && mpi->rank() != 0) return mpi->serve();
+  if (mpi) so.distribute = mpi->distribute();
   if (o.has("--strict") && !resume) check_strictly(pm);
   so.out_dir = o.get("--out", "out");
   if (so.out_dir.empty()) throw UsageError("expected a folder for --out, found an empty name");
@@ -158,7 +190,13 @@ int run_synth(const Args& args) {
   try {
     s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);
   } catch (const RunInterrupted& e) {
-    return report_interrupt(e, o, so.out_dir);
+    const int status = report_interrupt(e, o, so.out_dir, mpi ? mpi->size() : 0);
+    if (mpi && !e.lost.empty()) mpi->abort(status);  // a rank that hangs cannot be waited for
+    return status;
+  } catch (const EvaluationLost& e) {  // a rank that did not answer the set-up: nothing written yet
+    std::fprintf(stderr, "d2k synth: %s; the run wrote nothing\n", e.what());
+    if (mpi) mpi->abort(kRankLost);
+    return kRankLost;
   }
   if (so.progress && isatty(2)) std::fprintf(stderr, "\n");
   print_result(s, so.out_dir);

@@ -3,7 +3,6 @@
 // function of the seed alone.
 #include "d2k/synth/synthesizer.h"
 
-#include <omp.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,16 +14,14 @@
 #include <unordered_set>
 
 #include "d2k/base/plugin_loader.h"
-#include "d2k/io/component_db_file.h"
 #include "d2k/io/configuration_file.h"
 #include "d2k/io/named_file.h"
 #include "d2k/io/pfile.h"
-#include "d2k/mjcf/model_cache.h"
 #include "d2k/model/instantiate.h"
 #include "d2k/sim/design.h"
 #include "d2k/sim/evaluate.h"
 #include "d2k/sim/task.h"
-#include "d2k/sim/task_types.h"
+#include "d2k/synth/batch_evaluation.h"
 #include "d2k/synth/checkpoint.h"
 #include "d2k/synth/checkpoint_check.h"
 #include "d2k/synth/checkpoint_journal.h"
@@ -76,34 +73,25 @@ class Synthesizer {
       if (f->judges_mechanism()) mechanism_filters_.push_back(f.get());
     const std::vector<int> groups = requirement_groups(s_.metrics, s_.selection_mode);
     all_groups_.emplace(s_.metrics, s_.selection_mode, *std::max_element(groups.begin(), groups.end()));
-    PFile task_file = named(s_.eval_param_file, "evalParamFile", [&] { return PFile::read(s_.eval_param_file); });
-    task_ = read_task(task_file);
-    // the evaluator the pm names: one registered (the evaluator p-file's plugins are loaded now)
-    if (!evaluator_registry().find(s_.eval_type)) {
-      throw InputError(pfile_.value_location("", "evalType"),
-                       "expected evalType \"pathEvaluator\", found " + d2k::quoted(s_.eval_type) + "; " + plugins_note());
-    }
-    for (const auto& w : task_file.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+    in_ = read_evaluation_inputs(pfile_, s_, true);
     for (const auto& w : pfile_.unused_warnings()) std::fprintf(stderr, "%s\n", w.c_str());
-    if (static_cast<int>(task_.task_params.size()) != s_.num_task_params) {
-      throw InputError(pfile_.value_location("", "numTaskParams"),
-                       "expected numTaskParams to match the evaluator's " + std::to_string(task_.task_params.size()) +
-                           ", found " + std::to_string(s_.num_task_params));
-    }
-    db_ = named(s_.component_db_filename, "componentDBFilename", [&] { return read_component_db(s_.component_db_filename); });
     modules_ = named(s_.module_db_filename, "moduleDBFilename", [&] { return read_module_db(s_.module_db_filename); });
     const std::string kernel_var = pfile_.has("", "kernelFilename") ? "kernelFilename" : "embryoFilename";
     for (const auto& e : named(s_.kernel_filename, kernel_var, [&] { return read_population_or_configuration(s_.kernel_filename); })) {
       check_design(e);
       kernels_.push_back(e);
     }
-    for (const auto& m : s_.metrics) metric_ids_.push_back(find_metric(m.name)->id);
     apply_budget();
-    threads_ = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
-    workspaces_.resize(threads_);
+    pm_file_ = fs::absolute(pm_file).lexically_normal().string();
+    local_.emplace(in_, opt_.threads, opt_.interrupt);
+    evaluator_ = &*local_;
+    // the other processes' evaluators ready (or refused) before the run writes anything
+    if (opt_.distribute) {
+      distributed_ = opt_.distribute(*local_, {pm_file_, loaded_plugins()});
+      evaluator_ = distributed_.get();
+    }
     if (!folder_) folder_ = std::make_unique<RunFolder>(opt_.out_dir, opt_.force ? FolderUse::Replace : FolderUse::New);
     writer_.emplace(*folder_);
-    pm_file_ = fs::absolute(pm_file).lexically_normal().string();
   }
 
   SynthSummary run() {
@@ -183,7 +171,7 @@ class Synthesizer {
     if (!mechanism_filters_.empty()) {
       Mechanism mech;
       try {
-        mech = instantiate(c, db_);
+        mech = instantiate(c, in_.db);
       } catch (const InputError&) {
         return ++n.invalid, false;
       }
@@ -518,36 +506,15 @@ class Synthesizer {
 
   double elapsed() const { return elapsed_before_ + std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-  std::vector<double> raw_values(const Evaluation& e) const {
-    std::vector<double> raw;
-    for (size_t k = 0; k < s_.metrics.size(); ++k) raw.push_back(e.value(metric_ids_[k], s_.metrics[k].mode));
-    return raw;
-  }
-
+  // a lost evaluation (an MPI rank gone) stops the run as an interrupt does: at the last batch
   void evaluate_batch(std::vector<Individual>& batch) {
-    const int n = static_cast<int>(batch.size());
-    std::vector<double> seconds(threads_, 0);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
-    for (int i = 0; i < n; ++i) {
-      if (interrupted()) continue;  // the batch is dropped: no evaluation begins
-      const auto e0 = Clock::now();
-      Individual& ind = batch[i];
-      Workspace& ws = workspaces_[omp_get_thread_num()];
-      try {
-        const Design d = prepare_design(task_, ind.config, db_, &cache_);
-        const Evaluation e = evaluate(d, ws);
-        ind.raw = raw_values(e);
-        ind.failed = !e.ok();
-        ind.reason = e.reason;
-      } catch (const std::exception& ex) {
-        ind.raw.assign(s_.metrics.size(), std::nan(""));
-        ind.failed = true;
-        ind.reason = ex.what();
-      }
-      ind.seconds = std::chrono::duration<double>(Clock::now() - e0).count();
-      seconds[omp_get_thread_num()] += ind.seconds;
+    try {
+      evaluator_->evaluate(batch);
+    } catch (const EvaluationLost& e) {
+      folder_->remove_temporaries();
+      throw RunInterrupted(0, checkpointed_, e.what());
     }
-    for (double s : seconds) eval_seconds_ += s;
+    for (const Individual& ind : batch) eval_seconds_ += ind.seconds;
     stop_if_interrupted();
   }
 
@@ -760,7 +727,7 @@ class Synthesizer {
       folder_->write(e.file, write_configuration(ind.config));
       std::optional<Design> d;
       try {
-        d = prepare_design(task_, ind.config, db_, nullptr);
+        d = prepare_design(in_.task, ind.config, in_.db, nullptr);
       } catch (const std::exception& ex) {
         e.evaluation.status = Evaluation::Status::Failed;
         e.evaluation.reason = ex.what();
@@ -769,7 +736,7 @@ class Synthesizer {
         e.mjcf = base + ".xml";
         folder_->write(e.mjcf, d->mjcf);
       }
-      if (d) e.evaluation = evaluate(*d, workspaces_[0]);
+      if (d) e.evaluation = evaluate(*d, export_workspace_);
       out.push_back(std::move(e));
     }
     return out;
@@ -791,7 +758,7 @@ class Synthesizer {
     sum.random_search = opt_.random_search;
     sum.eval_file = s_.eval_param_file;
     sum.groups = counts_;
-    sum.threads = threads_;
+    sum.threads = evaluator_->threads();
     sum.pm_hash = text_hash(pm_text_);
     sum.date = utc_timestamp(std::chrono::system_clock::now());
     sum.stop = why;
@@ -810,16 +777,13 @@ class Synthesizer {
   std::uint64_t seed_ = 1;  // the run's: --seed, else randomSeed, else 1
   std::vector<std::unique_ptr<CfgFilter>> filters_;
   std::vector<const CfgFilter*> mechanism_filters_;  // of filters_, those that judge a built mechanism
-  Task task_;
-  ComponentDB db_;
+  EvaluationInputs in_;  // the task, component catalog and metrics
   ModuleDB modules_;
   std::vector<Configuration> kernels_;
-  std::vector<MetricId> metric_ids_;
-  int threads_ = 1;
-  std::vector<Workspace> workspaces_;
-  // few designs share an MJCF text (about 2 % of compiles hit), and a compiled model with its
-  // meshes is about half a megabyte: a small cache keeps the run's memory flat
-  ModelCache cache_{64};
+  std::optional<LocalEvaluator> local_;         // this process's threads
+  std::unique_ptr<BatchEvaluator> distributed_;  // over the ranks of an MPI job, when opt_.distribute
+  BatchEvaluator* evaluator_ = nullptr;         // one of the two
+  Workspace export_workspace_;                  // the optimal designs' evaluations at the end
   RequirementTracker* tracker_ = nullptr;
   std::optional<GroupScoring> all_groups_;  // the last group's: every requirement
   std::optional<std::int64_t> first_feasible_all_;  // first evaluation meeting all of them

@@ -30,7 +30,7 @@ TEST(Cli, HelpAndVersion) {
   for (const char* cmd : {"check", "show", "export", "render", "modules"}) EXPECT_NE(r.out.find(cmd), std::string::npos);
   // every exit status, in the help and in the README's table
   const std::string readme = d2k::read_text_file(D2K_SOURCE_DIR "/README.md");
-  for (const char* code : {"0", "1", "2", "3"}) {
+  for (const char* code : {"0", "1", "2", "3", "4"}) {
     EXPECT_NE(r.out.find("\n  " + std::string(code) + "  "), std::string::npos) << code;
     EXPECT_NE(readme.find("\n| " + std::string(code) + " | "), std::string::npos) << code;
   }

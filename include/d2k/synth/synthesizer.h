@@ -1,7 +1,8 @@
 // The population manager (tutorial 5.2, pm): a steady-state GA with Requirement
-// Prioritization, evaluating batches of designs in parallel on an OpenMP thread pool.
-// Deterministic: every random draw comes from Rng::derive(seed, birth index) and batches have
-// a fixed size, so the same seed gives the same files whatever the thread count.
+// Prioritization, evaluating batches of designs in parallel on an OpenMP thread pool (or on the
+// ranks of an MPI job, batch_evaluation.h). Deterministic: every random draw comes from
+// Rng::derive(seed, birth index) and batches have a fixed size, so the same seed gives the same
+// files whatever the thread or rank count.
 #pragma once
 
 #include <atomic>
@@ -15,6 +16,7 @@
 
 #include "d2k/model/configuration.h"
 #include "d2k/sim/evaluation.h"
+#include "d2k/synth/batch_evaluation.h"
 #include "d2k/synth/individual.h"
 #include "d2k/synth/metric_spec.h"
 
@@ -31,15 +33,19 @@ struct SynthOptions {
   // set (to a signal number) when the run is asked to stop: the batch in flight is dropped
   // and synthesize throws RunInterrupted; read from the evaluation threads too
   const std::atomic<int>* interrupt = nullptr;
+  // none: evaluations on this process's threads; else where they go (mpi_run.h)
+  DistributeEvaluations distribute;
 };
 
-// a run stopped by SynthOptions::interrupt: its folder holds the state after the last whole
-// batch (resume_synthesis goes on from there) and no temporaries
+// a run stopped by SynthOptions::interrupt, or by evaluations lost (EvaluationLost): its folder
+// holds the state after the last whole batch (resume_synthesis goes on from there) and no
+// temporaries
 struct RunInterrupted : std::runtime_error {
-  RunInterrupted(int signal, std::optional<std::int64_t> checkpointed)
-      : std::runtime_error("interrupted"), signal(signal), checkpointed(checkpointed) {}
-  int signal;                                // the value interrupt held
+  RunInterrupted(int signal, std::optional<std::int64_t> checkpointed, const std::string& lost = "")
+      : std::runtime_error(lost.empty() ? "interrupted" : lost), signal(signal), checkpointed(checkpointed), lost(lost) {}
+  int signal;                                // the value interrupt held; 0 for lost evaluations
   std::optional<std::int64_t> checkpointed;  // evaluations the checkpoint holds; none: no checkpoint yet
+  std::string lost;                          // why evaluations were lost; empty for a signal
 };
 
 // designs created per batch: fixed, so results do not depend on the thread count

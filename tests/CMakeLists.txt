@@ -41,6 +41,14 @@ foreach(script ${D2K_SCRIPT_TESTS})
   add_test(NAME script.${name} COMMAND bash ${script} $<TARGET_FILE:d2k> ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# one synthesis over 3 and 2 MPI ranks against the same run in one process, and its faults
+# (tests/mpi/synth_ranks.sh, docs/scale-out.md); not under the sanitizers, which Open MPI's
+# own allocations left at exit and its malloc hooks would trip
+if(D2K_WITH_MPI AND MPIEXEC_EXECUTABLE AND NOT D2K_SANITIZE)
+  add_test(NAME mpi.synth_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/synth_ranks.sh $<TARGET_FILE:d2k>
+    ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+endif()
+
 # trajectory regression tests: each bundled task's robot against its recorded golden run
 # (re-record with `d2k eval TASK CFG --record tests/golden/<task>.csv` when a change is meant)
 include(${PROJECT_SOURCE_DIR}/cmake/D2KTrajectoryTest.cmake)

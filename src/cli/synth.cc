@@ -93,7 +93,10 @@ std::string shell_word(const std::string& w) {
 // or kRankLost; ranks: the MPI job's, 0 outside one
 int report_interrupt(const RunInterrupted& e, const Options& o, const std::string& out, int ranks) {
   const std::string name = e.signal == SIGINT ? "SIGINT" : e.signal == SIGTERM ? "SIGTERM" : "a signal";
-  const std::string why = e.lost.empty() ? "stopped by " + name : e.lost;
+  // mpirun sends SIGTERM to every rank when one of them ends
+  const std::string why = !e.lost.empty() ? e.lost
+                          : ranks > 1     ? "stopped by " + name + " (from mpirun when a rank ended, or from you)"
+                                          : "stopped by " + name;
   const int status = e.lost.empty() ? 128 + e.signal : kRankLost;
   if (!e.checkpointed) {
     std::fprintf(stderr, "\nd2k synth: %s before the first batch was checkpointed: nothing to resume; "
@@ -108,7 +111,7 @@ int report_interrupt(const RunInterrupted& e, const Options& o, const std::strin
   std::fprintf(stderr, "\nd2k synth: %s; the batch in flight was dropped and %s/checkpoint.json holds "
                        "%lld evaluations\nresume with: %s%s\n", why.c_str(), out.c_str(),
                static_cast<long long>(*e.checkpointed), cmd.c_str(),
-               ranks > 1 ? "\n(with any number of ranks, or without mpirun; a rank that died stops the whole job so)" : "");
+               ranks > 1 ? " (any number of ranks will do, or d2k alone)" : "");
   return status;
 }
 

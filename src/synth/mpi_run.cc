@@ -131,15 +131,15 @@ class MpiEvaluator final : public BatchEvaluator {
     size_t next = 0, done = 0;
     while (done < batch.size()) {
       if (o_.interrupt && o_.interrupt->load() != 0) return;  // the batch is dropped
+      bool any = false;
+      while (auto m = poll(kResult)) done += take_results(batch, m->first, m->second), any = true;
       for (size_t r = 1; r < ranks_.all.size() && next < batch.size(); ++r)
         if (!ranks_.all[r].busy) next += hand_out(batch, next, r);
       if (o_.pm_evaluates && next < batch.size()) {
         const size_t k = std::min<size_t>(local_.threads(), batch.size() - next);
         evaluate_here(batch, next, k);
         next += k, done += k;
-      } else if (auto m = poll(kResult)) {
-        done += take_results(batch, m->first, m->second);
-      } else {
+      } else if (!any) {
         check_timeouts();
         std::this_thread::sleep_for(kPoll);
       }
@@ -189,8 +189,8 @@ class MpiEvaluator final : public BatchEvaluator {
       const MpiRanks::Rank& rank = ranks_.all[r];
       if (rank.busy && std::chrono::duration<double>(now - rank.sent).count() > o_.rank_timeout) {
         char why[512];
-        std::snprintf(why, sizeof why, "rank %zu (on %s) sent no results for %zu designs within %g s (--rank-timeout)",
-                      r, rank.host.c_str(), rank.count, o_.rank_timeout);
+        std::snprintf(why, sizeof why, "rank %zu (on %s) sent no results for its %zu design%s within %g s (--rank-timeout)",
+                      r, rank.host.c_str(), rank.count, rank.count == 1 ? "" : "s", o_.rank_timeout);
         throw EvaluationLost(why);
       }
     }

@@ -89,6 +89,16 @@ std::string shell_word(const std::string& w) {
   return q + "'";
 }
 
+// the command that goes on with the run in out; ranks: the MPI job's, 0 outside one
+std::string resume_command(const Options& o, const std::string& out, int ranks) {
+  std::string cmd = (ranks > 1 ? "mpirun -n " + std::to_string(ranks) + " " : "") + "d2k synth --resume --out " + shell_word(out);
+  for (const char* option : {"--threads", "--rank-timeout"})
+    if (o.values.count(option)) cmd += std::string(" ") + option + " " + shell_word(o.get(option));
+  for (const char* flag : {"--pm-only", "--quiet"})
+    if (o.has(flag)) cmd += std::string(" ") + flag;
+  return cmd + (ranks > 1 ? " (any number of ranks will do, or d2k alone)" : "");
+}
+
 // the stop: what the folder holds and the command that goes on; exit 128 + signal (130, 143),
 // or kRankLost; ranks: the MPI job's, 0 outside one
 int report_interrupt(const RunInterrupted& e, const Options& o, const std::string& out, int ranks) {
@@ -103,15 +113,9 @@ int report_interrupt(const RunInterrupted& e, const Options& o, const std::strin
                          "start the run again with --force\n", why.c_str());
     return status;
   }
-  std::string cmd = (ranks > 1 ? "mpirun -n " + std::to_string(ranks) + " " : "") + "d2k synth --resume --out " + shell_word(out);
-  for (const char* option : {"--threads", "--rank-timeout"})
-    if (o.values.count(option)) cmd += std::string(" ") + option + " " + shell_word(o.get(option));
-  for (const char* flag : {"--pm-only", "--quiet"})
-    if (o.has(flag)) cmd += std::string(" ") + flag;
   std::fprintf(stderr, "\nd2k synth: %s; the batch in flight was dropped and %s/checkpoint.json holds "
-                       "%lld evaluations\nresume with: %s%s\n", why.c_str(), out.c_str(),
-               static_cast<long long>(*e.checkpointed), cmd.c_str(),
-               ranks > 1 ? " (any number of ranks will do, or d2k alone)" : "");
+                       "%lld evaluations\nresume with: %s\n", why.c_str(), out.c_str(),
+               static_cast<long long>(*e.checkpointed), resume_command(o, out, ranks).c_str());
   return status;
 }
 
@@ -189,6 +193,11 @@ int run_synth(const Args& args) {
   if (o.positional.empty() && !resume) std::cout << "d2k synth: the bundled default task, " << pm << "\n";
   catch_interrupts();
   so.interrupt = &g_interrupt;
+  // mpirun ends every rank when one dies, often before rank 0's last words get out: said now
+  if (mpi) {
+    std::fprintf(stderr, "d2k synth: over %d MPI ranks; should one die, mpirun stops them all, and the run goes on with: %s\n",
+                 mpi->size(), resume_command(o, so.out_dir, mpi->size()).c_str());
+  }
   SynthSummary s;
   try {
     s = resume ? resume_synthesis(so.out_dir, so) : synthesize(pm, so);

@@ -48,7 +48,7 @@ mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out pm_only > /dev/null || fail
 same pm_only
 
 # a rank that stops answering: exit 4 after --rank-timeout, the checkpoint, the command
-D2K_TEST_RANK_FAULT=hang:2:40 mpi 3 "$d2k" "${run[@]}" --threads 1 --rank-timeout 2 --out hang > hang.log 2>&1
+D2K_TEST_RANK_FAULT=hang:2:24 mpi 3 "$d2k" "${run[@]}" --threads 1 --rank-timeout 2 --out hang > hang.log 2>&1
 status=$?
 [[ $status -eq 4 ]] || fail "a hung rank: mpirun exit $status, expected 4"
 grep -q "rank 2 (on .*) sent no results .* within 2 s (--rank-timeout)" hang.log || fail "a hung rank: no message naming it"
@@ -56,10 +56,13 @@ grep -q "resume with: mpirun -n 3 d2k synth --resume --out hang" hang.log || fai
 mpi 2 "$d2k" synth --resume --out hang --threads 1 --quiet > /dev/null || fail "resuming the hung run on 2 ranks: exit $?"
 same hang
 
-# a rank that dies: mpirun stops every rank (SIGTERM); rank 0 writes the command first
-D2K_TEST_RANK_FAULT=exit:1:40 mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out dead > dead.log 2>&1 \
+# a rank that dies: mpirun stops every rank (SIGTERM), often before rank 0's last lines are out,
+# so the command comes at the start; the checkpoint of the last whole batch is on disk
+D2K_TEST_RANK_FAULT=exit:1:24 mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out dead > dead.log 2>&1 \
   && fail "a dead rank: mpirun exit 0"
-grep -q "resume with: mpirun -n 3 d2k synth --resume --out dead" dead.log || fail "a dead rank: no --resume command"
+grep -q "should one die, .* goes on with: mpirun -n 3 d2k synth --resume --out dead --threads 1 --pm-only --quiet" dead.log ||
+  fail "a dead rank: no --resume command"
+grep -q "rank 1: D2K_TEST_RANK_FAULT: exiting after 24 designs" dead.log || fail "a dead rank: the hook did not fire"
 "$d2k" synth --resume --out dead --threads 2 --quiet > /dev/null || fail "resuming the dead rank's run in one process: exit $?"
 same dead
 

@@ -1,8 +1,10 @@
 // The byte form of the MPI run's messages: fixed-size fields copied as they are, strings and
-// lists preceded by their lengths; every read checked against the end.
+// lists preceded by their lengths, the file names of source locations once per message (a
+// design's modules mostly share one); every read checked against the end.
 #include "d2k/synth/mpi_message.h"
 
 #include <cstring>
+#include <map>
 #include <type_traits>
 
 namespace d2k {
@@ -20,7 +22,9 @@ class Writer {
     out_ += s;
   }
   void put(const SourceLocation& w) {
-    put(w.file);
+    const auto [it, added] = file_ids_.emplace(w.file, static_cast<std::uint32_t>(files_.size()));
+    if (added) files_.push_back(w.file);
+    put<std::uint32_t>(it->second);
     put<std::int32_t>(w.line);
     put<std::int32_t>(w.column);
   }
@@ -36,15 +40,25 @@ class Writer {
     put<std::uint64_t>(v.size());
     for (const T& x : v) put(x);
   }
-  std::string take() { return std::move(out_); }
+  // the message: the file names its locations use, then what was put
+  std::string take() {
+    Writer head;
+    head.put_list(files_);
+    return head.out_ + out_;
+  }
 
  private:
   std::string out_;
+  std::vector<std::string> files_;              // of the locations put, in first-use order
+  std::map<std::string, std::uint32_t> file_ids_;  // index in files_
 };
 
 class Reader {
  public:
-  explicit Reader(const std::string& in) : in_(in) {}
+  explicit Reader(const std::string& in) : in_(in) {
+    files_.resize(count(8));
+    for (std::string& f : files_) f = text();
+  }
   template <class T>
   T get() {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -63,7 +77,9 @@ class Reader {
   }
   SourceLocation location() {
     SourceLocation w;
-    w.file = text();
+    const auto file = get<std::uint32_t>();
+    if (file >= files_.size()) throw BadMessage("a source location naming no file of its message");
+    w.file = files_[file];
     w.line = get<std::int32_t>();
     w.column = get<std::int32_t>();
     return w;
@@ -93,6 +109,7 @@ class Reader {
   }
   const std::string& in_;
   std::size_t at_ = 0;
+  std::vector<std::string> files_;  // the message's file names
 };
 
 void put_attachment(Writer& w, const Attachment& a) {

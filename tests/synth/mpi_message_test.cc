@@ -83,7 +83,7 @@ TEST(MpiMessage, RefusesMessagesThatDoNotFit) {
   // a list length beyond the message: refused before anything is allocated for it
   std::string huge = designs_bytes;
   const std::uint64_t n = ~std::uint64_t{0};
-  std::memcpy(huge.data() + 8, &n, sizeof n);
+  std::memcpy(huge.data(), &n, sizeof n);  // the count of its file names
   EXPECT_THROW(unpack_designs(huge, first), BadMessage);
 
   const std::string results = pack_results(std::vector<Individual>(2), 1);

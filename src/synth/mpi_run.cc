@@ -295,8 +295,14 @@ int MpiRun::serve() {
   int status = 0;
   long evaluated = 0;
   for (;;) {
+    // polled, with sleeps: MPI's blocking probe spins, taking the core from the ranks that evaluate
     MPI_Status st;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+    int flag = 0;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    while (!flag) {
+      std::this_thread::sleep_for(kPoll);
+      MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    }
     const std::string bytes = receive(st);
     if (st.MPI_TAG == kStop) return status;
     if (st.MPI_TAG == kSetup) {

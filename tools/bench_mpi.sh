@@ -14,8 +14,10 @@ d2k=${D2K_BIN:-$root/build/d2k}
 out=$(mktemp -d /tmp/d2k_bench_mpi.XXXXXX)
 if [[ $(id -u) -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
+# idle OpenMP threads sleep rather than spin: ranks x threads may exceed the cores here
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 "$d2k" --version
-echo "$(nproc) cores; load at the start: $(cut -d' ' -f1-3 /proc/loadavg); budget $budget; $pm"
+echo "$(nproc) cores, OMP_WAIT_POLICY=$OMP_WAIT_POLICY; load at the start: $(cut -d' ' -f1-3 /proc/loadavg); budget $budget; $pm"
 
 # evaluations per second of run folder $1, from its summary.json
 rate() { awk -F'[:,]' '/"evaluations"/ {n = $2} /"seconds"/ {s = $2} END {printf "%.1f", n / s}' "$1/summary.json"; }

@@ -1,5 +1,6 @@
 // A d2k built without MPI: it says so, and refuses to be one rank of many (each would run a
 // whole synthesis of its own into the same folder).
+#include <cstdlib>
 #include <stdexcept>
 
 #include "d2k/synth/mpi_run.h"

@@ -20,10 +20,11 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)  # headless rendering (libegl-dev)
 find_package(PNG REQUIRED)                    # render output (libpng-dev)
+set(D2K_WITH_MPI OFF)
 if(D2K_MPI)
   find_package(MPI COMPONENTS C)              # libopenmpi-dev; only MPI's C interface is used
+  set(D2K_WITH_MPI ${MPI_C_FOUND})
 endif()
-set(D2K_WITH_MPI ${MPI_C_FOUND})
 message(STATUS "d2k synth over MPI: ${D2K_WITH_MPI}")
 
 add_compile_options(-Wall -Wextra)

@@ -29,6 +29,18 @@ struct MpiRanks {
     std::chrono::steady_clock::time_point sent;
   };
   std::vector<Rank> all;  // by rank; all[0] is rank 0
+  // shares sent, with their bytes, until their sends complete: kept beyond a dropped batch,
+  // since MPI may still read them
+  std::list<std::pair<MPI_Request, std::string>> sends;
+
+  // forgets the sends that are complete
+  void sent() {
+    sends.remove_if([](std::pair<MPI_Request, std::string>& s) {
+      int done = 0;
+      MPI_Test(&s.first, &done, MPI_STATUS_IGNORE);
+      return done != 0;
+    });
+  }
 };
 
 namespace {
@@ -144,9 +156,7 @@ class MpiEvaluator final : public BatchEvaluator {
         std::this_thread::sleep_for(kPoll);
       }
     }
-    // a share's results came back, so it was received: its send is complete
-    for (auto& s : sends_) MPI_Wait(&s.first, MPI_STATUS_IGNORE);
-    sends_.clear();
+    ranks_.sent();
   }
 
   int threads() const override {
@@ -160,10 +170,8 @@ class MpiEvaluator final : public BatchEvaluator {
   size_t hand_out(const std::vector<Individual>& batch, size_t first, size_t r) {
     MpiRanks::Rank& rank = ranks_.all[r];
     const size_t k = std::min<size_t>(rank.threads, batch.size() - first);
-    sends_.emplace_back(MPI_Request{}, pack_designs(batch, first, k));
-    std::string& bytes = sends_.back().second;
-    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, static_cast<int>(r), kWork, MPI_COMM_WORLD,
-              &sends_.back().first);
+    auto& [request, bytes] = ranks_.sends.emplace_back(MPI_Request{}, pack_designs(batch, first, k));
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, static_cast<int>(r), kWork, MPI_COMM_WORLD, &request);
     rank.busy = true, rank.first = first, rank.count = k, rank.sent = Clock::now();
     return k;
   }
@@ -199,7 +207,6 @@ class MpiEvaluator final : public BatchEvaluator {
   BatchEvaluator& local_;
   MpiRanks& ranks_;
   MpiRunOptions o_;
-  std::list<std::pair<MPI_Request, std::string>> sends_;  // shares in flight, with their bytes
 };
 
 // every rank read the inputs, and the same ones as rank 0, or the run stops naming the first that did not

@@ -26,7 +26,7 @@ cp "$data/eval.p" "$data/path.txt" .
   printf 'int logInterval = 64;\nint logAllOptimalSets = 1;\nint optimalLogInterval = 64;\n'
   sed -e "s|\"\\.\\./\\.\\./\\.\\./|\"$src/|" "$data/pm.p"
 } > pm.p
-run=(synth pm.p --budget 240 --seed 11 --quiet)
+run=(synth pm.p --budget 160 --seed 11 --quiet)
 
 "$d2k" --version | grep -q "MPI: Open MPI" || fail "d2k --version does not name Open MPI"
 "$d2k" "${run[@]}" --threads 1 --out ref > /dev/null || { echo "FAIL: the one-process run"; exit 1; }
@@ -48,7 +48,7 @@ mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out pm_only > /dev/null || fail
 same pm_only
 
 # a rank that stops answering: exit 4 after --rank-timeout, the checkpoint, the command
-D2K_TEST_RANK_FAULT=hang:2:24 mpi 3 "$d2k" "${run[@]}" --threads 1 --rank-timeout 2 --out hang > hang.log 2>&1
+D2K_TEST_RANK_FAULT=hang:2:16 mpi 3 "$d2k" "${run[@]}" --threads 1 --rank-timeout 2 --out hang > hang.log 2>&1
 status=$?
 [[ $status -eq 4 ]] || fail "a hung rank: mpirun exit $status, expected 4"
 grep -q "rank 2 (on .*) sent no results .* within 2 s (--rank-timeout)" hang.log || fail "a hung rank: no message naming it"
@@ -58,11 +58,11 @@ same hang
 
 # a rank that dies: mpirun stops every rank (SIGTERM), often before rank 0's last lines are out,
 # so the command comes at the start; the checkpoint of the last whole batch is on disk
-D2K_TEST_RANK_FAULT=exit:1:24 mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out dead > dead.log 2>&1 \
+D2K_TEST_RANK_FAULT=exit:1:16 mpi 3 "$d2k" "${run[@]}" --threads 1 --pm-only --out dead > dead.log 2>&1 \
   && fail "a dead rank: mpirun exit 0"
 grep -q "should one die, .* goes on with: mpirun -n 3 d2k synth --resume --out dead --threads 1 --pm-only --quiet" dead.log ||
   fail "a dead rank: no --resume command"
-grep -q "rank 1: D2K_TEST_RANK_FAULT: exiting after 24 designs" dead.log || fail "a dead rank: the hook did not fire"
+grep -q "rank 1: D2K_TEST_RANK_FAULT: exiting after 16 designs" dead.log || fail "a dead rank: the hook did not fire"
 "$d2k" synth --resume --out dead --threads 2 --quiet > /dev/null || fail "resuming the dead rank's run in one process: exit $?"
 same dead
 

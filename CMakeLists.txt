@@ -12,6 +12,9 @@ option(D2K_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(D2K_BUILD_TESTS "Build the test suite" ON)
 option(D2K_BUILD_BENCHMARKS "Build the benchmarks in tools/" ON)
 option(D2K_MPI "d2k synth over the ranks of an MPI job, when MPI is found (docs/scale-out.md)" ON)
+# the MuJoCo version seam (src/sim/mujoco_seam.h, docs/mujoco.md): d2k's bit-for-bit mirrors of
+# MuJoCo 2.2.2's internals (fast, 2.2.2 only), or MuJoCo's own functions (any MuJoCo)
+option(D2K_MUJOCO_FUNCTIONS "Call MuJoCo's own kinematics and collision functions instead of d2k's 2.2.2 mirrors" OFF)
 
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -50,6 +53,11 @@ file(RELATIVE_PATH D2K_INSTALLED_DATA_DIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAK
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/d2k/version.h @ONLY)
 file(GLOB_RECURSE D2K_LIB_SOURCES CONFIGURE_DEPENDS src/*.cc)
 list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+if(D2K_MUJOCO_FUNCTIONS)
+  list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/sim/mujoco222/")
+else()
+  list(FILTER D2K_LIB_SOURCES EXCLUDE REGEX "/src/sim/mujoco_functions/")
+endif()
 set(D2K_PUBLIC_DEPS mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 set(D2K_PRIVATE_DEPS tinyxml2::tinyxml2 OpenGL::EGL PNG::PNG ${CMAKE_DL_LIBS})
 # MPI in one file (src/synth/mpi_run.cc), or its stand-in that says d2k was built without it

@@ -734,7 +734,7 @@ class Synthesizer {
       }
       if (d && d->model) {
         e.mjcf = base + ".xml";
-        folder_->write(e.mjcf, d->mjcf);
+        folder_->write(e.mjcf, export_mjcf(*d));
       }
       if (d) e.evaluation = evaluate(*d, export_workspace_);
       out.push_back(std::move(e));
@@ -764,6 +764,7 @@ class Synthesizer {
     sum.stop = why;
     sum.seconds = elapsed();
     sum.evaluation_seconds = eval_seconds_;
+    sum.model_cache = local_->cache_stats();  // rank 0's alone under MPI
     return sum;
   }
 

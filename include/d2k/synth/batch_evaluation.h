@@ -60,6 +60,8 @@ class LocalEvaluator final : public BatchEvaluator {
   LocalEvaluator(const EvaluationInputs& inputs, int threads, const std::atomic<int>* interrupt);
   void evaluate(std::vector<Individual>& batch) override;
   int threads() const override { return threads_; }
+  // this process's compiles and patches so far
+  ModelCacheStats cache_stats() const { return cache_.stats(); }
 
  private:
   const EvaluationInputs& in_;

@@ -165,13 +165,10 @@ ServoGains servo_gains(const ActuatorRating& rating, Joint::Kind kind) {
   return g;
 }
 
-std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
-  XMLDocument doc;
-  const std::string text = load_robot_template();
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw std::runtime_error("cannot parse the MJCF template: " + std::string(doc.ErrorStr()));
-  }
-  XMLElement* root = doc.RootElement();
+namespace {
+
+// the template with the options set and, without textures, its textures taken out
+void set_options(XMLElement* root, const MjcfOptions& opt) {
   root->SetAttribute("model", opt.model_name.c_str());
   XMLElement* option = child(root, "option");
   option->SetAttribute("timestep", mjcf_number(opt.timestep).c_str());
@@ -179,21 +176,19 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
   option->SetAttribute("gravity", (mjcf_number(opt.gravity.x()) + " " + mjcf_number(opt.gravity.y()) + " " +
                                    mjcf_number(opt.gravity.z()))
                                       .c_str());
-  if (!opt.textures) {
-    if (XMLElement* asset = root->FirstChildElement("asset")) {
-      while (XMLElement* t = asset->FirstChildElement("texture")) asset->DeleteChild(t);
-      for (XMLElement* m = asset->FirstChildElement("material"); m; m = m->NextSiblingElement("material")) {
-        m->DeleteAttribute("texture");
-        m->DeleteAttribute("texrepeat");
-        m->DeleteAttribute("texuniform");
-      }
+  if (opt.textures) return;
+  if (XMLElement* asset = root->FirstChildElement("asset")) {
+    while (XMLElement* t = asset->FirstChildElement("texture")) asset->DeleteChild(t);
+    for (XMLElement* m = asset->FirstChildElement("material"); m; m = m->NextSiblingElement("material")) {
+      m->DeleteAttribute("texture");
+      m->DeleteAttribute("texrepeat");
+      m->DeleteAttribute("texuniform");
     }
   }
-  XMLElement* world = child(root, "worldbody");
-  XMLElement* actuators = child(root, "actuator");
-  XMLElement* sensors = child(root, "sensor");
+}
 
-  // scene: markers and obstacles
+// scene: markers, meshes and obstacles
+void write_scene(XMLElement* root, XMLElement* world, const MjcfOptions& opt) {
   for (const auto& m : opt.markers) {
     XMLElement* s = world->InsertNewChildElement("site");
     s->SetAttribute("name", m.name.c_str());
@@ -213,57 +208,70 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
     }
   }
   for (const auto& o : opt.obstacles) write_geom(world->InsertNewChildElement("geom"), o);
+}
 
-  // bodies, nested in preorder: a stack of open elements by body index
-  std::vector<XMLElement*> element(mech.bodies.size(), nullptr);
+// what writing the bodies gathers for the sections after them
+struct Written {
+  std::vector<XMLElement*> element;  // by body index
   std::vector<double> qpos0, ctrl0;  // the initial key: joint positions, and servo targets holding them
   int colliding = 0, scalar_joints = 0;
+};
+
+// a joint of a body at `pose`, its sensors and its actuator
+void write_joint(XMLElement* e, const BodyJoint& j, const Pose& pose, XMLElement* actuators, XMLElement* sensors,
+                 const MjcfOptions& opt, Written& w) {
+  XMLElement* je = e->InsertNewChildElement("joint");
+  je->SetAttribute("name", j.name.c_str());
+  je->SetAttribute("type", joint_type(j.kind));
+  if (j.kind == Joint::Kind::Free) {
+    const Eigen::Quaterniond q(pose.linear());
+    for (double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.w(), q.x(), q.y(), q.z()})
+      w.qpos0.push_back(v);
+    return;
+  }
+  ++w.scalar_joints;
+  if (!j.pos.isZero(1e-12)) je->SetAttribute("pos", vec(j.pos).c_str());
+  je->SetAttribute("axis", vec(j.axis).c_str());
+  if (j.lower < j.upper) {
+    je->SetAttribute("limited", "true");
+    je->SetAttribute("range", numbers({j.lower, j.upper}).c_str());
+  } else {
+    je->SetAttribute("limited", "false");
+  }
+  if (j.damping > 0) je->SetAttribute("damping", mjcf_number(j.damping).c_str());
+  w.qpos0.push_back(j.initial);
+  XMLElement* sp = sensors->InsertNewChildElement("jointpos");
+  sp->SetAttribute("name", (j.name + "_pos").c_str());
+  sp->SetAttribute("joint", j.name.c_str());
+  XMLElement* sv = sensors->InsertNewChildElement("jointvel");
+  sv->SetAttribute("name", (j.name + "_vel").c_str());
+  sv->SetAttribute("joint", j.name.c_str());
+  if (!j.actuator) return;
+  je->SetAttribute("armature", mjcf_number(j.actuator->armature).c_str());
+  write_actuator(actuators, sensors, j, opt.actuators);
+  w.ctrl0.push_back(opt.actuators == MjcfActuators::Position ? j.initial : 0);
+}
+
+// bodies, nested in preorder: a stack of open elements by body index
+Written write_bodies(const Mechanism& mech, const MjcfOptions& opt, XMLElement* world, XMLElement* actuators,
+                     XMLElement* sensors) {
+  Written w;
+  w.element.assign(mech.bodies.size(), nullptr);
   for (size_t b = 0; b < mech.bodies.size(); ++b) {
     const Body& body = mech.bodies[b];
-    XMLElement* parent = body.parent < 0 ? world : element[body.parent];
+    XMLElement* parent = body.parent < 0 ? world : w.element[body.parent];
     XMLElement* e = parent->InsertNewChildElement("body");
-    element[b] = e;
+    w.element[b] = e;
     e->SetAttribute("name", body.name.c_str());
     const Pose pose = body.parent < 0 ? opt.base_pose * body.pose : body.pose;
     set_pose(e, pose);
     write_inertial(e, body.mass);
-    for (const auto& j : body.joints) {
-      XMLElement* je = e->InsertNewChildElement("joint");
-      je->SetAttribute("name", j.name.c_str());
-      je->SetAttribute("type", joint_type(j.kind));
-      if (j.kind == Joint::Kind::Free) {
-        const Eigen::Quaterniond q(pose.linear());
-        for (double v : {pose.translation().x(), pose.translation().y(), pose.translation().z(), q.w(), q.x(), q.y(), q.z()})
-          qpos0.push_back(v);
-        continue;
-      }
-      ++scalar_joints;
-      if (!j.pos.isZero(1e-12)) je->SetAttribute("pos", vec(j.pos).c_str());
-      je->SetAttribute("axis", vec(j.axis).c_str());
-      if (j.lower < j.upper) {
-        je->SetAttribute("limited", "true");
-        je->SetAttribute("range", numbers({j.lower, j.upper}).c_str());
-      } else {
-        je->SetAttribute("limited", "false");
-      }
-      if (j.damping > 0) je->SetAttribute("damping", mjcf_number(j.damping).c_str());
-      qpos0.push_back(j.initial);
-      XMLElement* sp = sensors->InsertNewChildElement("jointpos");
-      sp->SetAttribute("name", (j.name + "_pos").c_str());
-      sp->SetAttribute("joint", j.name.c_str());
-      XMLElement* sv = sensors->InsertNewChildElement("jointvel");
-      sv->SetAttribute("name", (j.name + "_vel").c_str());
-      sv->SetAttribute("joint", j.name.c_str());
-      if (!j.actuator) continue;
-      je->SetAttribute("armature", mjcf_number(j.actuator->armature).c_str());
-      write_actuator(actuators, sensors, j, opt.actuators);
-      ctrl0.push_back(opt.actuators == MjcfActuators::Position ? j.initial : 0);
-    }
+    for (const auto& j : body.joints) write_joint(e, j, pose, actuators, sensors, opt, w);
     for (const auto& s : body.shapes) {
       XMLElement* g = e->InsertNewChildElement("geom");
       g->SetAttribute("name", s.name.c_str());
       write_shape(g, s.shape);
-      colliding += s.shape.collides;
+      w.colliding += s.shape.collides;
     }
     for (const auto& s : body.sites) {
       XMLElement* se = e->InsertNewChildElement("site");
@@ -271,42 +279,61 @@ std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
       set_pose(se, s.pose);
     }
   }
-
   // scene bodies (payloads) go inside what holds them, after the robot's own elements
   for (const auto& sb : opt.bodies) {
-    XMLElement* parent = sb.parent < 0 ? world : element.at(sb.parent);
+    XMLElement* parent = sb.parent < 0 ? world : w.element.at(sb.parent);
     XMLElement* e = parent->InsertNewChildElement("body");
     e->SetAttribute("name", sb.name.c_str());
     set_pose(e, sb.pose);
     write_inertial(e, sb.mass);
     for (const auto& g : sb.geoms) {
       write_geom(e->InsertNewChildElement("geom"), g);
-      ++colliding;
+      ++w.colliding;
     }
   }
+  return w;
+}
 
-  XMLElement* contact = child(root, "contact");
-  for (const auto& [a, b] : mech.contact_excludes) {
-    XMLElement* x = contact->InsertNewChildElement("exclude");
-    x->SetAttribute("body1", mech.bodies[a].name.c_str());
-    x->SetAttribute("body2", mech.bodies[b].name.c_str());
-  }
-  if (opt.actuators == MjcfActuators::Torque) ctrl0.clear();
-  write_keyframes(child(root, "keyframe"), qpos0, ctrl0, opt.keyframes);
-  // contacts: four per colliding geom (floor, neighbours, mesh faces); rows: four per
-  // contact (a pyramidal friction cone of condim 3) plus two per joint limit. The evaluator
-  // fails a dynamic design that fills them rather than drop contacts; kinematic models
-  // collect no contacts, so they get room for one
-  const int nconmax = opt.kinematic_only ? 1 : 20 + 4 * (colliding + static_cast<int>(opt.obstacles.size()));
-  const int njmax = opt.kinematic_only ? 1 : 4 * nconmax + 2 * scalar_joints;
+// contacts: four per colliding geom (floor, neighbours, mesh faces); rows: four per contact (a
+// pyramidal friction cone of condim 3) plus two per joint limit. The evaluator fails a dynamic
+// design that fills them rather than drop contacts; kinematic models collect no contacts, so
+// they get room for one
+void write_sizes(XMLElement* root, const MjcfOptions& opt, const Written& w) {
+  const int nconmax = opt.kinematic_only ? 1 : 20 + 4 * (w.colliding + static_cast<int>(opt.obstacles.size()));
+  const int njmax = opt.kinematic_only ? 1 : 4 * nconmax + 2 * w.scalar_joints;
   XMLElement* size = child(root, "size");
   size->SetAttribute("nconmax", nconmax);
   size->SetAttribute("njmax", njmax);
   // the Newton solver and RK4 need a few vectors of njmax or nv entries: a hundredfold margin
   // over the most measured (206 mjtNums for a 6-DOF arm carrying a payload)
   if (opt.fitted_stack) size->SetAttribute("nstack", 20000 + 20 * njmax);
-  if (!opt.sensors) root->DeleteChild(sensors);
+}
 
+}  // namespace
+
+std::string to_mjcf(const Mechanism& mech, const MjcfOptions& opt) {
+  XMLDocument doc;
+  const std::string text = load_robot_template();
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error("cannot parse the MJCF template: " + std::string(doc.ErrorStr()));
+  }
+  XMLElement* root = doc.RootElement();
+  set_options(root, opt);
+  XMLElement* world = child(root, "worldbody");
+  XMLElement* actuators = child(root, "actuator");
+  XMLElement* sensors = child(root, "sensor");
+  write_scene(root, world, opt);
+  Written w = write_bodies(mech, opt, world, actuators, sensors);
+  XMLElement* contact = child(root, "contact");
+  for (const auto& [a, b] : mech.contact_excludes) {
+    XMLElement* x = contact->InsertNewChildElement("exclude");
+    x->SetAttribute("body1", mech.bodies[a].name.c_str());
+    x->SetAttribute("body2", mech.bodies[b].name.c_str());
+  }
+  if (opt.actuators == MjcfActuators::Torque) w.ctrl0.clear();
+  write_keyframes(child(root, "keyframe"), w.qpos0, w.ctrl0, opt.keyframes);
+  write_sizes(root, opt, w);
+  if (!opt.sensors) root->DeleteChild(sensors);
   // MuJoCo rejects empty sections in some versions: drop those the robot left empty
   for (const char* section : {"contact", "equality", "actuator", "sensor", "keyframe"}) {
     XMLElement* e = root->FirstChildElement(section);

@@ -131,34 +131,10 @@ std::string model_mjcf(const Task& task, const Mechanism& mech) {
   return to_mjcf(mech, scene);
 }
 
-Design prepare_design(const Task& task, const Configuration& config, const ComponentDB& db, ModelCache* cache) {
-  Design d;
-  d.task = std::make_shared<const Task>(apply_task_params(task, config.task_params,
-                                                          config.modules.empty() ? SourceLocation{} : config.modules[0].where));
-  d.config = config;
-  d.mechanism = instantiate(config, db);
-  const Mechanism& mech = d.mechanism;
-  check_free_base(*d.task, config, mech);
-  d.robot_mass = mech.total_mass();
-  const std::string lean = model_mjcf(*d.task, mech);
-  if (const int depth = xml_depth(lean); depth > kMaxMjcfDepth) {
-    d.error = "the design nests its bodies " + std::to_string(depth) + " XML elements deep, more than the " +
-              std::to_string(kMaxMjcfDepth) + " MuJoCo's XML reader accepts (a chain of at most " +
-              std::to_string(kMaxChainBodies) + " bodies, docs/mujoco.md)";
-    return d;
-  }
-  std::shared_ptr<const CompileResult> result =
-      cache ? cache->get_or_compile(lean) : std::make_shared<const CompileResult>(compile_mjcf(lean));
-  if (!result->model) {
-    d.error = result->error;
-    return d;
-  }
-  d.model = result->model;
-  const mjModel* m = d.model->get();
+namespace {
 
-  for (const auto& e : mech.end_effectors) {
-    d.tcp_site.push_back(mj_name2id(m, mjOBJ_SITE, mech.bodies[e.body].sites[e.site].name.c_str()));
-  }
+// every DOF of the model in joint order, with its limits and its actuator's rating
+void add_dofs(const mjModel* m, const Mechanism& mech, Design& d) {
   const auto order = mech.joint_order();
   for (int j = 0; j < m->njnt; ++j) {
     const BodyJoint& bj = mech.bodies[order[j].first].joints[order[j].second];
@@ -184,6 +160,11 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
       d.dofs.push_back(dof);
     }
   }
+}
+
+// which MuJoCo bodies are the robot's (carried payloads too), the base body and the payloads';
+// returns the MuJoCo body of each mechanism body
+std::vector<int> add_bodies(const mjModel* m, const Mechanism& mech, Design& d) {
   d.robot_body.assign(m->nbody, 0);
   std::vector<int> body_id(mech.bodies.size());
   for (size_t b = 0; b < mech.bodies.size(); ++b) {
@@ -198,6 +179,11 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
     d.payload_body.push_back(id > 0 ? id : -1);
     if (carried) d.robot_body[id] = 1;
   }
+  return body_id;
+}
+
+// each link beam as a cantilever under gravity: the weight beyond it at its tip and its own
+void add_beams(const mjModel* m, const Mechanism& mech, const std::vector<int>& body_id, Design& d) {
   for (const auto& beam : mech.beams) {
     const double length = (beam.b - beam.a).norm();
     const double stiffness = beam.youngs_modulus * beam.second_moment;  // E I, N m^2
@@ -215,10 +201,13 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
     db_.tip_slope = (P * L2 / 2 + w * L3 / 6) / stiffness;
     d.beams.push_back(db_);
   }
-  // joints between robot bodies along the tree: a body's depth counts the joints above it
+}
+
+// joints between robot bodies along the tree: a body's depth counts the joints above it
+std::vector<std::vector<int>> body_distances(const mjModel* m) {
   std::vector<int> depth(m->nbody, 0);
   for (int b = 1; b < m->nbody; ++b) depth[b] = depth[m->body_parentid[b]] + m->body_jntnum[b];
-  d.body_distance.assign(m->nbody, std::vector<int>(m->nbody, 0));
+  std::vector<std::vector<int>> distance(m->nbody, std::vector<int>(m->nbody, 0));
   for (int a = 1; a < m->nbody; ++a) {
     for (int b = 1; b < m->nbody; ++b) {
       int x = a, y = b;
@@ -226,9 +215,44 @@ Design prepare_design(const Task& task, const Configuration& config, const Compo
         if (x > y) x = m->body_parentid[x];
         else y = m->body_parentid[y];
       }
-      d.body_distance[a][b] = depth[a] + depth[b] - 2 * depth[x];
+      distance[a][b] = depth[a] + depth[b] - 2 * depth[x];
     }
   }
+  return distance;
+}
+
+}  // namespace
+
+Design prepare_design(const Task& task, const Configuration& config, const ComponentDB& db, ModelCache* cache) {
+  Design d;
+  d.task = std::make_shared<const Task>(apply_task_params(task, config.task_params,
+                                                          config.modules.empty() ? SourceLocation{} : config.modules[0].where));
+  d.config = config;
+  d.mechanism = instantiate(config, db);
+  const Mechanism& mech = d.mechanism;
+  check_free_base(*d.task, config, mech);
+  d.robot_mass = mech.total_mass();
+  const std::string lean = model_mjcf(*d.task, mech);
+  if (const int depth = xml_depth(lean); depth > kMaxMjcfDepth) {
+    d.error = "the design nests its bodies " + std::to_string(depth) + " XML elements deep, more than the " +
+              std::to_string(kMaxMjcfDepth) + " MuJoCo's XML reader accepts (a chain of at most " +
+              std::to_string(kMaxChainBodies) + " bodies, docs/mujoco.md)";
+    return d;
+  }
+  std::shared_ptr<const CompileResult> result =
+      cache ? cache->get_or_compile(lean) : std::make_shared<const CompileResult>(compile_mjcf(lean));
+  if (!result->model) {
+    d.error = result->error;
+    return d;
+  }
+  d.model = result->model;
+  const mjModel* m = d.model->get();
+  for (const auto& e : mech.end_effectors) {
+    d.tcp_site.push_back(mj_name2id(m, mjOBJ_SITE, mech.bodies[e.body].sites[e.site].name.c_str()));
+  }
+  add_dofs(m, mech, d);
+  add_beams(m, mech, add_bodies(m, mech, d), d);
+  d.body_distance = body_distances(m);
   d.counted_pairs = counted_geom_pairs(m, d.robot_body, d.body_distance, d.task->collisions);
   d.dynamics_plan = plan_inverse_dynamics(m);
   return d;

@@ -18,7 +18,7 @@ int creationTimeout = 100000;  // most kernels grown at random have too few join
 int maxIndividuals = 6000;
 int minLimit = 150;
 int stageLimit = 300;
-int debugLimit = 1200;   // the default run: about a minute on two cores
+int debugLimit = 4000;   // 9 of seeds 1..10 end feasible, 4 of them after evaluation 1,200; at most 151 s on two idle cores (docs/synthesis-quality.md)
 // arm_path's GA settings (docs/synthesis-quality.md): twice Darwin2K's parameter mutation
 // rate, and a MAX saturation term that doubles for every 0.05 less (#metric3)
 double paramMutationRate = 0.05;

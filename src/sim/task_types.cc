@@ -332,6 +332,26 @@ void read_evaluator_settings(const ParamReader& r, Task& t) {
 
 }  // namespace
 
+namespace {
+
+// own's declarations appended to s, with the base origin's task parameters (x, y, z and the
+// quaternion's four) before own's last, originHeading
+void append_with_origin_task_params(std::vector<ParamSpec>& s, const std::vector<ParamSpec>& own) {
+  s.insert(s.end(), own.begin(), own.end() - 1);
+  for (const auto& [suffix, axis] : {std::pair{"X", "x"}, {"Y", "y"}, {"Z", "z"}}) {
+    s.push_back(real_param(std::string("originPos") + suffix, "m", std::string("base ") + axis + " position (task parameter)")
+                    .task_only());
+  }
+  for (const auto& [suffix, part] : {std::pair{"R", "w"}, {"I", "x"}, {"J", "y"}, {"K", "z"}}) {
+    s.push_back(real_param(std::string("originOrientation") + suffix, "-",
+                           std::string("base orientation, quaternion ") + part + " (task parameter)")
+                    .task_only());
+  }
+  s.push_back(own.back());
+}
+
+}  // namespace
+
 std::vector<ParamSpec> path_evaluator_params() {
   const Task d;
   std::vector<ParamSpec> s = evaluator_params();
@@ -355,16 +375,9 @@ std::vector<ParamSpec> path_evaluator_params() {
           .fallback_to(d.orientation_thresh[2]).positive(),
       vector_param("originPos", "m", "where the robot's base is put").fallback_to(0),
       quaternion_param("originOrientation", "the base's orientation").fallback_text("1 0 0 0"),
-      real_param("originPosX", "m", "base x position (task parameter)").task_only(),
-      real_param("originPosY", "m", "base y position (task parameter)").task_only(),
-      real_param("originPosZ", "m", "base z position (task parameter)").task_only(),
-      real_param("originOrientationR", "-", "base orientation, quaternion w (task parameter)").task_only(),
-      real_param("originOrientationI", "-", "base orientation, quaternion x (task parameter)").task_only(),
-      real_param("originOrientationJ", "-", "base orientation, quaternion y (task parameter)").task_only(),
-      real_param("originOrientationK", "-", "base orientation, quaternion z (task parameter)").task_only(),
       real_param("originHeading", "rad", "the base's heading about z, in place of originOrientation").settable(),
   };
-  s.insert(s.end(), own.begin(), own.end());
+  append_with_origin_task_params(s, own);
   return s;
 }
 
@@ -404,16 +417,9 @@ std::vector<ParamSpec> ff_evaluator_params() {
           .fallback_to(d.orientation_thresh[0]).positive(),
       vector_param("originPos", "m", "where the robot's base starts, at rest").fallback_to(0),
       quaternion_param("originOrientation", "the base's initial orientation").fallback_text("1 0 0 0"),
-      real_param("originPosX", "m", "base x position (task parameter)").task_only(),
-      real_param("originPosY", "m", "base y position (task parameter)").task_only(),
-      real_param("originPosZ", "m", "base z position (task parameter)").task_only(),
-      real_param("originOrientationR", "-", "base orientation, quaternion w (task parameter)").task_only(),
-      real_param("originOrientationI", "-", "base orientation, quaternion x (task parameter)").task_only(),
-      real_param("originOrientationJ", "-", "base orientation, quaternion y (task parameter)").task_only(),
-      real_param("originOrientationK", "-", "base orientation, quaternion z (task parameter)").task_only(),
       real_param("originHeading", "rad", "the base's initial heading about z, in place of originOrientation").settable(),
   };
-  s.insert(s.end(), own.begin(), own.end());
+  append_with_origin_task_params(s, own);
   return s;
 }
 
